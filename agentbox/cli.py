@@ -1,0 +1,103 @@
+"""The ``agentbox`` command: a thin layer over the Python API.
+
+Exit status: 0 success, 1 the run or check found a problem (see each command), 2 bad input (a
+syntax error, a missing file, a bad option) reported in one line, 3 an incomplete check, 70 an
+internal error (a bug in agentbox; set AGENTBOX_DEBUG=1 for the traceback).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+from typing import Any, NoReturn
+
+import click
+
+from agentbox.lang.errors import AgentSpeakSyntaxError
+
+EXIT_OK = 0
+EXIT_PROBLEM = 1
+EXIT_BAD_INPUT = 2
+EXIT_INCOMPLETE = 3
+EXIT_INTERNAL = 70
+
+
+class BadInput(Exception):
+    """A user's mistake the CLI reports in one line with exit status 2."""
+
+
+def fail(message: str) -> NoReturn:
+    raise BadInput(message)
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(package_name="agentbox")
+def cli() -> None:
+    """Run and verify BDI agents written in AgentSpeak (the Jason dialect)."""
+
+
+@cli.command()
+@click.argument("file", type=click.Path(dir_okay=False))
+@click.option("--json", "as_json", is_flag=True, help="Print the AST as JSON.")
+@click.option(
+    "-I",
+    "--include-path",
+    "include_path",
+    multiple=True,
+    type=click.Path(file_okay=False),
+    help="Another directory to search for included files.",
+)
+def parse(file: str, as_json: bool, include_path: tuple[str, ...]) -> None:
+    """Parse FILE.asl and print it as canonical AgentSpeak (or as JSON)."""
+    from agentbox.lang.parser import parse_file
+    from agentbox.lang.printer import print_program
+
+    program = parse_file(file, include_path)
+    if as_json:
+        from agentbox.lang.serialize import to_json
+
+        click.echo(json.dumps(to_json(program), indent=2))
+    else:
+        click.echo(print_program(program), nl=False)
+
+
+def main(argv: list[str] | None = None) -> Any:
+    """Entry point: run the command, turning user mistakes into one-line messages."""
+    try:
+        return cli.main(args=argv, prog_name="agentbox", standalone_mode=False)
+    except click.exceptions.Exit as e:
+        return sys.exit(e.exit_code)
+    except click.exceptions.Abort:
+        click.echo("agentbox: interrupted", err=True)
+        return sys.exit(130)
+    except click.ClickException as e:
+        e.show()
+        return sys.exit(EXIT_BAD_INPUT)
+    except AgentSpeakSyntaxError as e:
+        click.echo(str(e), err=True)
+        return sys.exit(EXIT_BAD_INPUT)
+    except BadInput as e:
+        click.echo(f"agentbox: {e}", err=True)
+        return sys.exit(EXIT_BAD_INPUT)
+    except KeyboardInterrupt:
+        click.echo("agentbox: interrupted", err=True)
+        return sys.exit(130)
+    except BrokenPipeError:
+        # The reader went away (e.g. `agentbox run ... | head`): not an error of ours.
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return sys.exit(EXIT_OK)
+    except Exception as e:
+        if os.environ.get("AGENTBOX_DEBUG"):
+            raise
+        click.echo(
+            f"agentbox: internal error: {type(e).__name__}: {e} "
+            "(this is a bug; set AGENTBOX_DEBUG=1 to see where)",
+            err=True,
+        )
+        return sys.exit(EXIT_INTERNAL)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,622 @@
+"""Tree-to-AST callbacks for the grammar: one method per rule, run while lark parses.
+
+Lark calls these bottom-up as it reduces (no parse tree is built), so each method receives its
+children already turned into AST values or tokens. Checks that the grammar cannot express —
+what Jason's parser rejects although it is well-formed — raise located errors here.
+"""
+
+from __future__ import annotations
+
+from typing import Any, NoReturn
+
+from lark import Transformer
+
+from agentbox.lang.ast import (
+    TRUE,
+    And,
+    ArithOp,
+    BinOp,
+    Body,
+    CodeTerm,
+    Deed,
+    DeedKind,
+    Directive,
+    For,
+    Fork,
+    Formula,
+    Goal,
+    If,
+    ListTerm,
+    Loc,
+    Not,
+    Number,
+    Or,
+    Plan,
+    RelExpr,
+    RelOp,
+    Rule,
+    String,
+    Struct,
+    Term,
+    Trigger,
+    TriggerOp,
+    TriggerType,
+    UnaryMinus,
+    Var,
+    While,
+    atom,
+)
+from agentbox.lang.errors import AgentSpeakSyntaxError
+from agentbox.lang.lexer import Tok
+from agentbox.lang.order import sorted_annots
+
+__all__ = ["Builder", "unescape"]
+
+_ESCAPES = {
+    "n": "\n",
+    "t": "\t",
+    "r": "\r",
+    "b": "\b",
+    "f": "\f",
+    "\\": "\\",
+    "'": "'",
+    '"': '"',
+}
+
+_THIS_NS = atom("this_ns")
+
+
+def unescape(raw: str) -> str:
+    """The value of a string literal's text between the quotes (Java-style escapes)."""
+    if "\\" not in raw:
+        return raw
+    out: list[str] = []
+    i, n = 0, len(raw)
+    while i < n:
+        c = raw[i]
+        if c != "\\" or i + 1 == n:
+            out.append(c)
+            i += 1
+            continue
+        e = raw[i + 1]
+        if e in _ESCAPES:
+            out.append(_ESCAPES[e])
+            i += 2
+        elif e in "01234567":
+            j = i + 1
+            limit = i + (4 if e in "0123" else 3)
+            while j < n and j < limit and raw[j] in "01234567":
+                j += 1
+            out.append(chr(int(raw[i + 1 : j], 8)))
+            i = j
+        else:  # unknown escape: keep it as written
+            out.append(c)
+            i += 1
+    return "".join(out)
+
+
+def _number(text: str) -> int | float:
+    if "." in text or "e" in text or "E" in text:
+        return float(text)
+    return int(text)
+
+
+def _functor(text: str) -> str:
+    return text[1:-1] if text[0] == "'" else text
+
+
+_FORK_TOKENS = frozenset({"POR", "PAND"})
+
+
+class Builder(Transformer[Tok, Any]):
+    """Builds AST nodes; ``file`` and ``lines`` name and hold the text being parsed."""
+
+    def __init__(self) -> None:
+        super().__init__(visit_tokens=False)
+        self.file = "<string>"
+        self.lines: list[str] = []
+        # ``not`` read as a prefix (not parenthesised): its scope is settled by ``_Climber``.
+        self.prefix_nots: set[int] = set()
+
+    # ---- helpers ---------------------------------------------------------------------------
+
+    def loc(self, tok: Tok) -> Loc:
+        return Loc(self.file, tok.line or 0, tok.column or 0)
+
+    def fail(self, message: str, loc: Loc | None) -> NoReturn:
+        line = loc.line if loc else 0
+        col = loc.column if loc else 0
+        src = self.lines[line - 1] if 0 < line <= len(self.lines) else None
+        raise AgentSpeakSyntaxError(message, self.file, line, col, src)
+
+    # ---- programs --------------------------------------------------------------------------
+
+    def start(self, c: list[Any]) -> tuple[Any, ...]:
+        return tuple(c)
+
+    def term_start(self, c: list[Any]) -> Term:
+        return c[0]  # type: ignore[no-any-return]
+
+    literal_start = term_start
+    plan_start = term_start
+    formula_start = term_start
+
+    def body_start(self, c: list[Any]) -> Body:
+        return self._body(c[0])
+
+    def belief(self, c: list[Any]) -> Struct:
+        lit = c[0]
+        if isinstance(lit, Var):
+            self.fail("a variable cannot be a belief", lit.loc)
+        if lit.is_internal:
+            self.fail(f"an internal action ('{lit.functor}') cannot be a belief", lit.loc)
+        return lit  # type: ignore[no-any-return]
+
+    def rule(self, c: list[Any]) -> Rule:
+        head = self.belief([c[0]])
+        return Rule(head, c[1], head.loc)
+
+    def initial_goal(self, c: list[Any]) -> Goal:
+        lit = c[1]
+        if isinstance(lit, Var):
+            self.fail("a variable cannot be an initial goal", lit.loc)
+        return Goal(lit, self.loc(c[0]))
+
+    def directive(self, c: list[Any]) -> Directive:
+        name, args, annots = c[1]
+        return Directive(name, args, annots, loc=self.loc(c[0]))
+
+    def block_directive(self, c: list[Any]) -> Directive:
+        name, args, annots = c[2]
+        return Directive(name, args, annots, items=tuple(c[3:-2]), loc=self.loc(c[0]))
+
+    def directive_call(self, c: list[Any]) -> tuple[str, tuple[Term, ...], tuple[Term, ...]]:
+        args = c[1] if c[1] is not None else ()
+        annots = sorted_annots(c[2].items) if c[2] is not None else ()
+        return _functor(c[0].value), args, annots
+
+    # ---- plans -----------------------------------------------------------------------------
+
+    def plan(self, c: list[Any]) -> Plan:
+        label_part, trigger, context, goal_cond, body, subplans = c
+        label, annots, loc = label_part if label_part is not None else (None, (), trigger.loc)
+        return Plan(
+            trigger,
+            context,
+            _drop_leading_true(self._body(body)),
+            label,
+            annots,
+            goal_cond,
+            subplans if subplans is not None else (),
+            loc,
+        )
+
+    def plan_label(self, c: list[Any]) -> tuple[str, tuple[Term, ...], Loc]:
+        annots = sorted_annots(c[2].items) if c[2] is not None else ()
+        return _functor(c[1].value), annots, self.loc(c[0])
+
+    def plan_label_annots(self, c: list[Any]) -> tuple[None, tuple[Term, ...], Loc]:
+        return None, sorted_annots(c[1].items), self.loc(c[0])
+
+    def term_label(self, c: list[Any]) -> tuple[str, tuple[Term, ...], Loc]:
+        return self.plan_label(c)
+
+    def term_label_var(self, c: list[Any]) -> tuple[Var, tuple[Term, ...], Loc]:
+        return Var(c[1].value, loc=self.loc(c[1])), (), self.loc(c[0])
+
+    def trigger(self, c: list[Any]) -> Trigger:
+        if len(c) == 2:  # ^b in a plan term: ('^' token, literal)
+            op_tok, type_tok, lit = c[0], None, c[1]
+        else:
+            op_tok, type_tok, lit = c
+        if isinstance(op_tok, Tok):
+            op = TriggerOp(op_tok.value)
+        else:
+            op = op_tok
+            op_tok = None
+        ttype = TriggerType(type_tok.value) if type_tok is not None else TriggerType.BELIEF
+        if isinstance(lit, Struct) and lit.is_internal:
+            self.fail(f"an internal action ('{lit.functor}') cannot be a trigger", lit.loc)
+        return Trigger(op, ttype, lit, lit.loc)
+
+    def trigger_op(self, c: list[Any]) -> Tok:
+        return c[0]  # type: ignore[no-any-return]
+
+    def trigger_type(self, c: list[Any]) -> Tok:
+        return c[0]  # type: ignore[no-any-return]
+
+    def subplans(self, c: list[Any]) -> tuple[Plan, ...]:
+        return tuple(c[1:])
+
+    # ---- bodies ----------------------------------------------------------------------------
+
+    def plan_body(self, c: list[Any]) -> Any:
+        # A body is kept raw (a list) until its use is known; see ``group``.
+        return _RawBody(c)
+
+    def _body(self, raw: Any) -> Body:
+        if raw is None:
+            return ()
+        if type(raw) is not _RawBody:
+            return raw  # type: ignore[no-any-return]
+        out: list[Formula] = []
+        for f in raw.items:
+            if type(f) is tuple:
+                out.extend(f)
+            else:
+                out.append(self._as_formula(f))
+        return tuple(out)
+
+    def _fork(self, join: str, c: list[Any]) -> Fork:
+        branches = tuple(
+            x if type(x) is tuple else (self._as_formula(x),)
+            for x in c
+            if not (isinstance(x, Tok) and x.type in _FORK_TOKENS)
+        )
+        first = branches[0][0] if branches[0] else None
+        return Fork(join, branches, first.loc if first is not None else None)
+
+    def body_term(self, c: list[Any]) -> Fork:
+        return self._fork("or", c)
+
+    def body_factor(self, c: list[Any]) -> Fork:
+        return self._fork("and", c)
+
+    def _deed(self, kind: DeedKind, tok: Tok, target: Term) -> Deed:
+        if isinstance(target, Struct) and target.is_internal:
+            self.fail(
+                f"'{kind.value}' cannot be applied to the internal action '{target.functor}'",
+                target.loc,
+            )
+        return Deed(kind, target, self.loc(tok))
+
+    def achieve(self, c: list[Any]) -> Deed:
+        return self._deed(DeedKind.ACHIEVE, c[0], c[1])
+
+    def achieve_new_focus(self, c: list[Any]) -> Deed:
+        return self._deed(DeedKind.ACHIEVE_NEW_FOCUS, c[0], c[1])
+
+    def test_goal(self, c: list[Any]) -> Deed:
+        return self._deed(DeedKind.TEST, c[0], c[1])
+
+    def add_bel(self, c: list[Any]) -> Deed:
+        return self._deed(DeedKind.ADD_BEL, c[0], c[1])
+
+    def add_bel_new_focus(self, c: list[Any]) -> Deed:
+        return self._deed(DeedKind.ADD_BEL_NEW_FOCUS, c[0], c[2])
+
+    def add_bel_begin(self, c: list[Any]) -> Deed:
+        return self._deed(DeedKind.ADD_BEL_BEGIN, c[0], c[2])
+
+    def add_bel_end(self, c: list[Any]) -> Deed:
+        return self._deed(DeedKind.ADD_BEL_END, c[0], c[2])
+
+    def del_bel(self, c: list[Any]) -> Deed:
+        return self._deed(DeedKind.DEL_BEL, c[0], c[1])
+
+    def del_bel_new_focus(self, c: list[Any]) -> Deed:
+        return self._deed(DeedKind.DEL_BEL_NEW_FOCUS, c[0], c[2])
+
+    def del_add_bel(self, c: list[Any]) -> Deed:
+        return self._deed(DeedKind.DEL_ADD_BEL, c[0], c[2])
+
+    def expr_formula(self, c: list[Any]) -> _Expr:
+        # Checked once its place is known: in a group followed by a relational operator an
+        # arithmetic expression is fine, anywhere else it is not a body formula.
+        return _Expr(c[0])
+
+    def _as_formula(self, x: Any) -> Formula:
+        if type(x) is not _Expr:
+            return x  # type: ignore[no-any-return]
+        t = x.term
+        tt = type(t)
+        if tt is Struct:
+            kind = DeedKind.INTERNAL_ACTION if t.is_internal else DeedKind.ACTION
+            return Deed(kind, t, t.loc)
+        if tt is Var or tt is CodeTerm:
+            return Deed(DeedKind.ACTION, t, t.loc)
+        if tt is RelExpr:
+            return Deed(DeedKind.CONSTRAINT, t, t.loc)
+        what = {
+            And: "a conjunction",
+            Or: "a disjunction",
+            Not: "a negation",
+            BinOp: "an arithmetic expression",
+            UnaryMinus: "an arithmetic expression",
+            Number: "a number",
+            String: "a string",
+            ListTerm: "a list",
+        }.get(tt, "this term")
+        self.fail(
+            f"{what} is not a body formula (expected an action, a goal, a query, a belief "
+            "change or a relational expression)",
+            t.loc,
+        )
+
+    def group(self, c: list[Any]) -> Body | Deed:
+        lpar, raw, op, right = c
+        if op is None:
+            return self._body(raw)
+        if len(raw.items) != 1 or type(raw.items[0]) is not _Expr:
+            self.fail("only an expression can be compared, not a plan body", self.loc(lpar))
+        expr = RelExpr(RelOp(op.value), raw.items[0].term, right, self.loc(lpar))
+        return Deed(DeedKind.CONSTRAINT, expr, expr.loc)
+
+    def if_stmt(self, c: list[Any]) -> If:
+        # IF cond block elif_part* [ELSE block]: the optional part gives two placeholders
+        branches = [(c[1], c[2])]
+        branches.extend((e.condition, e.body) for e in c[3:-2])
+        else_body = c[-1] if c[-2] is not None else None
+        return If(tuple(branches), else_body, self.loc(c[0]))
+
+    def elif_part(self, c: list[Any]) -> _Elif:
+        return _Elif(c[1], c[2])
+
+    def block(self, c: list[Any]) -> Body:
+        return self._body(c[0])
+
+    def while_stmt(self, c: list[Any]) -> While:
+        return While(c[1], c[2], self.loc(c[0]))
+
+    def for_stmt(self, c: list[Any]) -> For:
+        return For(c[1], c[2], self.loc(c[0]))
+
+    # ---- literals and terms ----------------------------------------------------------------
+
+    def pred(self, c: list[Any]) -> Struct:
+        ns, neg, tok, args, annots = c
+        functor = _functor(tok.value)
+        loc = self.loc(tok)
+        internal = tok.type == "ATOM" and tok.value[0] != "'" and "." in functor
+        if internal and annots is not None:
+            self.fail(f"the internal action '{functor}' cannot have annotations", loc)
+        if internal and neg is not None:
+            self.fail(f"the internal action '{functor}' cannot be negated", loc)
+        if ns is _DEFAULT_NS:
+            ns = None
+        return Struct(
+            functor,
+            args if args is not None else (),
+            sorted_annots(annots.items) if annots is not None else (),
+            neg is not None,
+            ns,
+            loc,
+        )
+
+    def var_term(self, c: list[Any]) -> Var:
+        ns, neg, tok, annots = c
+        if ns is _DEFAULT_NS:
+            ns = None
+        return Var(
+            tok.value,
+            sorted_annots(annots.items) if annots is not None else (),
+            neg is not None,
+            ns,
+            self.loc(tok),
+        )
+
+    def true_literal(self, c: list[Any]) -> Struct:
+        return Struct("true", loc=self.loc(c[0]))
+
+    def false_literal(self, c: list[Any]) -> Struct:
+        return Struct("false", loc=self.loc(c[0]))
+
+    def namespace(self, c: list[Any]) -> Term:
+        name = c[0].value
+        if name == "default":
+            return _DEFAULT_NS
+        if name == "this_ns":
+            return _THIS_NS
+        return Struct(_functor(name), loc=self.loc(c[0]))
+
+    def var_namespace(self, c: list[Any]) -> Var:
+        return Var(c[0].value, loc=self.loc(c[0]))
+
+    def this_namespace(self, c: list[Any]) -> Struct:
+        return _THIS_NS
+
+    def terms(self, c: list[Any]) -> tuple[Term, ...]:
+        return tuple(c)
+
+    def list(self, c: list[Any]) -> ListTerm:
+        tail = c[-1]
+        if isinstance(tail, Tok):
+            tail = Var(tail.value, loc=self.loc(tail))
+        items = tuple(x for x in c[:-1] if x is not None)
+        return ListTerm(items, tail, items[0].loc if items else None)
+
+    # ---- expressions -----------------------------------------------------------------------
+
+    def prefix(self, c: list[Any]) -> Term:
+        tok, t = c
+        op = tok.type
+        if op == "PLUS":
+            return t  # type: ignore[no-any-return]
+        if op == "MINUS":
+            if type(t) is Number:
+                return Number(-t.value, self.loc(tok))
+            return UnaryMinus(t, self.loc(tok))
+        n = Not(t, self.loc(tok))
+        self.prefix_nots.add(id(n))
+        return n
+
+    def log_expr(self, c: list[Any]) -> Term:
+        return _Climber(c, self).parse()
+
+    b_log_expr = log_expr
+    list_item = log_expr
+
+    def number(self, c: list[Any]) -> Number:
+        tok = c[0]
+        return Number(_number(tok.value), self.loc(tok))
+
+    def string(self, c: list[Any]) -> String:
+        tok = c[0]
+        return String(unescape(tok.value[1:-1]), self.loc(tok))
+
+    # ---- code as terms ---------------------------------------------------------------------
+
+    def plan_term(self, c: list[Any]) -> CodeTerm:
+        code = c[1] if c[1] is not None else ()
+        return CodeTerm(code, self.loc(c[0]))
+
+    def plan_term_content(self, c: list[Any]) -> Any:  # pragma: no cover - aliased away
+        return c[0]
+
+    def pt_plan(self, c: list[Any]) -> Plan | Trigger:
+        if isinstance(c[0], tuple):  # label, trigger, context, body
+            (label, annots, loc), trigger, context, body = c
+        elif len(c) == 2:  # bel_trigger "<-" body
+            label, annots, loc = None, (), c[0].loc
+            trigger, context, body = c[0], None, c[1]
+        else:
+            label, annots, loc = None, (), c[0].loc
+            trigger, context, body = c
+        if label is None and not annots and context is None and body is None:
+            return trigger  # type: ignore[no-any-return]
+        return Plan(trigger, context, self._body(body), label, annots, loc=loc)
+
+    def pt_body(self, c: list[Any]) -> Body | Rule:
+        raw, rule_body = c
+        if rule_body is None:
+            return self._body(raw)
+        body = self._body(raw)
+        if len(body) != 1 or not isinstance(body[0], Deed) or body[0].kind is not DeedKind.ACTION:
+            self.fail("the head of a rule must be a literal", body[0].loc if body else None)
+        head = body[0].term
+        if not isinstance(head, Struct):
+            self.fail("the head of a rule must be a literal", head.loc)
+        return Rule(head, rule_body, head.loc)
+
+
+def _drop_leading_true(body: Body | None) -> Body:
+    """Jason reads ``<- true; b`` as ``<- b``: a leading ``true`` is no formula."""
+    if not body:
+        return ()
+    first = body[0]
+    if isinstance(first, Deed) and first.kind is DeedKind.ACTION and first.term == TRUE:
+        return body[1:]
+    return body
+
+
+# Binding strength of binary operators by token type (higher binds tighter) and whether
+# they group to the right. Relational operators (_REL) do not chain.
+_OR, _AND, _NOT, _REL, _ADD, _MUL, _POW = range(1, 8)
+_BINARY: dict[str, tuple[int, bool]] = {
+    "VBAR": (_OR, True),
+    "AMP": (_AND, True),
+    **{t: (_REL, False) for t in ("LT", "LE", "GT", "GE", "EQEQ", "NEQ", "EQ", "UNIV")},
+    "PLUS": (_ADD, False),
+    "MINUS": (_ADD, False),
+    "STAR": (_MUL, False),
+    "SLASH": (_MUL, False),
+    "DIV": (_MUL, False),
+    "MOD": (_MUL, False),
+    "POW": (_POW, True),
+}
+
+
+class _Climber:
+    """Builds one expression from its flat ``operand op operand ...`` sequence by precedence
+    climbing, giving a prefix ``not`` the scope Jason gives it (a relational expression)."""
+
+    __slots__ = ("b", "items", "pos")
+
+    def __init__(self, items: list[Any], builder: Builder) -> None:
+        self.items = items
+        self.pos = 0
+        self.b = builder
+
+    def parse(self) -> Term:
+        return self.climb(self.operand(), 0)
+
+    def operand(self) -> Term:
+        t = self.items[self.pos]
+        self.pos += 1
+        return self.scoped(t)
+
+    def scoped(self, t: Term) -> Term:
+        if type(t) is Not and id(t) in self.b.prefix_nots:
+            return Not(self.climb(self.scoped(t.operand), _REL), t.loc)
+        return t
+
+    def climb(self, left: Term, min_prec: int) -> Term:
+        items = self.items
+        while self.pos < len(items):
+            tok = items[self.pos]
+            prec, right_assoc = _BINARY[tok.type]
+            if prec < min_prec:
+                break
+            self.pos += 1
+            right = self.climb(self.operand(), prec if right_assoc else prec + 1)
+            left = self.combine(tok, left, right)
+            if prec == _REL and self.pos < len(items) and _BINARY[items[self.pos].type][0] == _REL:
+                self.b.fail(
+                    "relational operators do not chain (write a < b & b < c)",
+                    self.b.loc(items[self.pos]),
+                )
+        return left
+
+    def combine(self, tok: Tok, left: Term, right: Term) -> Term:
+        kind = tok.type
+        if kind == "VBAR":
+            return Or(left, right, left.loc)
+        if kind == "AMP":
+            return And(left, right, left.loc)
+        if kind in _REL_OPS:
+            return RelExpr(_REL_OPS[kind], left, right, left.loc)
+        return BinOp(_ARITH_OPS[kind], left, right, left.loc)
+
+
+_REL_OPS = {
+    "LT": RelOp.LT,
+    "LE": RelOp.LE,
+    "GT": RelOp.GT,
+    "GE": RelOp.GE,
+    "EQEQ": RelOp.EQ,
+    "NEQ": RelOp.NE,
+    "EQ": RelOp.UNIFY,
+    "UNIV": RelOp.UNIV,
+}
+_ARITH_OPS = {
+    "PLUS": ArithOp.ADD,
+    "MINUS": ArithOp.SUB,
+    "STAR": ArithOp.MUL,
+    "SLASH": ArithOp.DIV,
+    "DIV": ArithOp.INTDIV,
+    "MOD": ArithOp.MOD,
+    "POW": ArithOp.POW,
+}
+
+_EXPR_KINDS = frozenset({DeedKind.ACTION, DeedKind.INTERNAL_ACTION, DeedKind.CONSTRAINT})
+
+# The default namespace, written ``default::p``; stored as ``ns=None``.
+_DEFAULT_NS = Struct("default")
+
+
+class _Expr:
+    """A body formula that is an expression, kept until its place in the body is known."""
+
+    __slots__ = ("term",)
+
+    def __init__(self, term: Term) -> None:
+        self.term = term
+
+
+class _RawBody:
+    """A plan body's items before they are checked and flattened into a :data:`Body`."""
+
+    __slots__ = ("items",)
+
+    def __init__(self, items: list[Any]) -> None:
+        self.items = items
+
+
+class _Elif:
+    """An ``elif`` branch on its way into the enclosing :class:`If`."""
+
+    __slots__ = ("body", "condition")
+
+    def __init__(self, condition: Term, body: Body) -> None:
+        self.condition = condition
+        self.body = body

@@ -1,0 +1,4 @@
+// Listing 6: simple obstacle avoidance.
+safety(pedestrian).
+@obstacleAvoid[atomic]
++pedestrian(blocking) <- drive(stop).
