@@ -18,7 +18,7 @@ fresh variable, which the unifier implements by never binding them (see
 from __future__ import annotations
 
 from collections.abc import Iterator
-from enum import Enum
+from enum import StrEnum
 from typing import Final, TypeAlias
 
 __all__ = [
@@ -110,7 +110,7 @@ class Number(Term):
 
     def __init__(self, value: int | float, loc: Loc | None = None) -> None:
         self.value: Final = value
-        self.loc: Final = loc
+        self.loc = loc
 
     def __eq__(self, other: object) -> bool:
         return type(other) is Number and self.value == other.value
@@ -130,7 +130,7 @@ class String(Term):
 
     def __init__(self, value: str, loc: Loc | None = None) -> None:
         self.value: Final = value
-        self.loc: Final = loc
+        self.loc = loc
 
     def __eq__(self, other: object) -> bool:
         return type(other) is String and self.value == other.value
@@ -165,7 +165,7 @@ class Var(Term):
         self.annots: Final = annots
         self.negated: Final = negated
         self.ns: Final = ns
-        self.loc: Final = loc
+        self.loc = loc
 
     @property
     def anonymous(self) -> bool:
@@ -211,7 +211,7 @@ class Struct(Term):
         self.annots: Final = annots
         self.negated: Final = negated
         self.ns: Final = ns
-        self.loc: Final = loc
+        self.loc = loc
         ground = True
         for a in args:
             if not a.ground:
@@ -224,7 +224,7 @@ class Struct(Term):
                     break
         if ground and ns is not None and not ns.ground:
             ground = False
-        self.ground: Final = ground
+        self.ground = ground
         self._hash: int | None = None
 
     @property
@@ -308,22 +308,19 @@ class ListTerm(Term):
             tail = tail.tail
         self.items: Final[tuple[Term, ...]] = items
         self.tail: Final[Term | None] = tail
-        self.loc: Final = loc
+        self.loc = loc
         ground = tail is None or tail.ground
         if ground:
             for t in items:
                 if not t.ground:
                     ground = False
                     break
-        self.ground: Final = ground
+        self.ground = ground
         self._hash: int | None = None
 
     def __eq__(self, other: object) -> bool:
-        return (
-            self is other
-            or type(other) is ListTerm
-            and self.items == other.items
-            and self.tail == other.tail
+        return self is other or (
+            type(other) is ListTerm and self.items == other.items and self.tail == other.tail
         )
 
     def __hash__(self) -> int:
@@ -352,7 +349,7 @@ NIL: Final = ListTerm(())
 # --------------------------------------------------------------------------------------------
 
 
-class ArithOp(str, Enum):
+class ArithOp(StrEnum):
     """Binary arithmetic operators, by their AgentSpeak spelling."""
 
     ADD = "+"
@@ -364,7 +361,7 @@ class ArithOp(str, Enum):
     POW = "**"
 
 
-class RelOp(str, Enum):
+class RelOp(StrEnum):
     """Relational operators, by their AgentSpeak spelling."""
 
     LT = "<"
@@ -382,15 +379,16 @@ class _Node(Term):
 
     __slots__ = ("_hash", "ground", "loc")
     _fields: tuple[str, ...] = ()
+    _hash: int | None
 
     def _key(self) -> tuple[object, ...]:
         return tuple(getattr(self, f) for f in self._fields)
 
     def __eq__(self, other: object) -> bool:
-        return self is other or type(other) is type(self) and self._key() == other._key()  # type: ignore[attr-defined]
+        return self is other or (type(other) is type(self) and self._key() == other._key())
 
     def __hash__(self) -> int:
-        h: int | None = self._hash
+        h = self._hash
         if h is None:
             h = self._hash = hash((type(self).__name__, *self._key()))
         return h
@@ -410,8 +408,8 @@ class BinOp(_Node):
         self.op: Final = op
         self.left: Final = left
         self.right: Final = right
-        self.loc: Final = loc
-        self.ground: Final = left.ground and right.ground
+        self.loc = loc
+        self.ground = left.ground and right.ground
         self._hash: int | None = None
 
 
@@ -423,8 +421,8 @@ class UnaryMinus(_Node):
 
     def __init__(self, operand: Term, loc: Loc | None = None) -> None:
         self.operand: Final = operand
-        self.loc: Final = loc
-        self.ground: Final = operand.ground
+        self.loc = loc
+        self.ground = operand.ground
         self._hash: int | None = None
 
 
@@ -438,8 +436,8 @@ class RelExpr(_Node):
         self.op: Final = op
         self.left: Final = left
         self.right: Final = right
-        self.loc: Final = loc
-        self.ground: Final = left.ground and right.ground
+        self.loc = loc
+        self.ground = left.ground and right.ground
         self._hash: int | None = None
 
 
@@ -452,8 +450,8 @@ class And(_Node):
     def __init__(self, left: Term, right: Term, loc: Loc | None = None) -> None:
         self.left: Final = left
         self.right: Final = right
-        self.loc: Final = loc
-        self.ground: Final = left.ground and right.ground
+        self.loc = loc
+        self.ground = left.ground and right.ground
         self._hash: int | None = None
 
 
@@ -466,8 +464,8 @@ class Or(_Node):
     def __init__(self, left: Term, right: Term, loc: Loc | None = None) -> None:
         self.left: Final = left
         self.right: Final = right
-        self.loc: Final = loc
-        self.ground: Final = left.ground and right.ground
+        self.loc = loc
+        self.ground = left.ground and right.ground
         self._hash: int | None = None
 
 
@@ -479,8 +477,8 @@ class Not(_Node):
 
     def __init__(self, operand: Term, loc: Loc | None = None) -> None:
         self.operand: Final = operand
-        self.loc: Final = loc
-        self.ground: Final = operand.ground
+        self.loc = loc
+        self.ground = operand.ground
         self._hash: int | None = None
 
 
@@ -492,7 +490,7 @@ Expr: TypeAlias = BinOp | UnaryMinus | RelExpr | And | Or | Not
 # --------------------------------------------------------------------------------------------
 
 
-class TriggerOp(str, Enum):
+class TriggerOp(StrEnum):
     """The operator of a triggering event."""
 
     ADD = "+"
@@ -500,7 +498,7 @@ class TriggerOp(str, Enum):
     GOAL_STATE = "^"
 
 
-class TriggerType(str, Enum):
+class TriggerType(StrEnum):
     """What a triggering event is about."""
 
     BELIEF = ""
@@ -519,7 +517,7 @@ class Trigger:
         self.op: Final = op
         self.type: Final = type
         self.literal: Final = literal
-        self.loc: Final = loc
+        self.loc = loc
         self._hash: int | None = None
 
     @property
@@ -531,9 +529,8 @@ class Trigger:
         return self.op is TriggerOp.ADD
 
     def __eq__(self, other: object) -> bool:
-        return (
-            self is other
-            or type(other) is Trigger
+        return self is other or (
+            type(other) is Trigger
             and self.op is other.op
             and self.type is other.type
             and self.literal == other.literal
@@ -549,7 +546,7 @@ class Trigger:
         return f"Trigger({self.op.value}{self.type.value}, {self.literal!r})"
 
 
-class DeedKind(str, Enum):
+class DeedKind(StrEnum):
     """The kinds of simple body formula, by the prefix that introduces them."""
 
     ACTION = "action"  # move(up)
@@ -577,7 +574,7 @@ class _Record:
         return tuple(getattr(self, f) for f in self._fields)
 
     def __eq__(self, other: object) -> bool:
-        return self is other or type(other) is type(self) and self._key() == other._key()  # type: ignore[attr-defined]
+        return self is other or (type(other) is type(self) and self._key() == other._key())
 
     def __hash__(self) -> int:
         return hash((type(self).__name__, *self._key()))
@@ -597,7 +594,7 @@ class Deed(_Record):
     def __init__(self, kind: DeedKind, term: Term, loc: Loc | None = None) -> None:
         self.kind: Final = kind
         self.term: Final = term
-        self.loc: Final = loc
+        self.loc = loc
 
 
 class If(_Record):
@@ -614,7 +611,7 @@ class If(_Record):
     ) -> None:
         self.branches: Final = branches
         self.else_body: Final = else_body
-        self.loc: Final = loc
+        self.loc = loc
 
 
 class While(_Record):
@@ -626,7 +623,7 @@ class While(_Record):
     def __init__(self, condition: Term, body: Body, loc: Loc | None = None) -> None:
         self.condition: Final = condition
         self.body: Final = body
-        self.loc: Final = loc
+        self.loc = loc
 
 
 class For(_Record):
@@ -638,7 +635,7 @@ class For(_Record):
     def __init__(self, condition: Term, body: Body, loc: Loc | None = None) -> None:
         self.condition: Final = condition
         self.body: Final = body
-        self.loc: Final = loc
+        self.loc = loc
 
 
 class Fork(_Record):
@@ -650,7 +647,7 @@ class Fork(_Record):
     def __init__(self, join: str, branches: tuple[Body, ...], loc: Loc | None = None) -> None:
         self.join: Final = join
         self.branches: Final = branches
-        self.loc: Final = loc
+        self.loc = loc
 
 
 Formula: TypeAlias = Deed | If | While | For | Fork
@@ -694,7 +691,7 @@ class Plan(_Record):
         self.annots: Final = annots
         self.goal_condition: Final = goal_condition
         self.subplans: Final = subplans
-        self.loc: Final = loc
+        self.loc = loc
 
 
 class Rule(_Record):
@@ -706,7 +703,7 @@ class Rule(_Record):
     def __init__(self, head: Struct, body: Term, loc: Loc | None = None) -> None:
         self.head: Final = head
         self.body: Final = body
-        self.loc: Final = loc
+        self.loc = loc
 
 
 class CodeTerm(_Record, Term):
@@ -718,7 +715,7 @@ class CodeTerm(_Record, Term):
 
     def __init__(self, code: Plan | Trigger | Body | Rule, loc: Loc | None = None) -> None:
         self.code: Final = code
-        self.loc: Final = loc
+        self.loc = loc
 
 
 class Goal(_Record):
@@ -729,7 +726,7 @@ class Goal(_Record):
 
     def __init__(self, literal: Struct, loc: Loc | None = None) -> None:
         self.literal: Final = literal
-        self.loc: Final = loc
+        self.loc = loc
 
 
 class Directive(_Record):
@@ -756,7 +753,7 @@ class Directive(_Record):
         self.annots: Final = annots
         self.items: Final = items
         self.included: Final = included
-        self.loc: Final = loc
+        self.loc = loc
 
 
 Item: TypeAlias = Struct | Rule | Goal | Plan | Directive

@@ -202,22 +202,16 @@ class Builder(Transformer[Tok, Any]):
         return self.plan_label(c)
 
     def term_label_var(self, c: list[Any]) -> tuple[Var, tuple[Term, ...], Loc]:
-        return Var(c[1].value, loc=self.loc(c[1])), (), self.loc(c[0])
+        annots = sorted_annots(c[2].items) if c[2] is not None else ()
+        return Var(c[1].value, loc=self.loc(c[1])), annots, self.loc(c[0])
 
     def trigger(self, c: list[Any]) -> Trigger:
-        if len(c) == 2:  # ^b in a plan term: ('^' token, literal)
-            op_tok, type_tok, lit = c[0], None, c[1]
-        else:
-            op_tok, type_tok, lit = c
-        if isinstance(op_tok, Tok):
-            op = TriggerOp(op_tok.value)
-        else:
-            op = op_tok
-            op_tok = None
+        op_tok, type_tok, lit = c
+        op = TriggerOp(op_tok.value)
         ttype = TriggerType(type_tok.value) if type_tok is not None else TriggerType.BELIEF
         if isinstance(lit, Struct) and lit.is_internal:
             self.fail(f"an internal action ('{lit.functor}') cannot be a trigger", lit.loc)
-        return Trigger(op, ttype, lit, lit.loc)
+        return Trigger(op, ttype, lit, self.loc(op_tok))
 
     def trigger_op(self, c: list[Any]) -> Tok:
         return c[0]  # type: ignore[no-any-return]
@@ -311,7 +305,7 @@ class Builder(Transformer[Tok, Any]):
         t = x.term
         tt = type(t)
         if tt is Struct:
-            kind = DeedKind.INTERNAL_ACTION if t.is_internal else DeedKind.ACTION
+            kind = DeedKind.INTERNAL_ACTION if "." in t.functor else DeedKind.ACTION  # type: ignore[attr-defined]
             return Deed(kind, t, t.loc)
         if tt is Var or tt is CodeTerm:
             return Deed(DeedKind.ACTION, t, t.loc)
@@ -418,7 +412,7 @@ class Builder(Transformer[Tok, Any]):
     def terms(self, c: list[Any]) -> tuple[Term, ...]:
         return tuple(c)
 
-    def list(self, c: list[Any]) -> ListTerm:
+    def list_term(self, c: list[Any]) -> ListTerm:
         tail = c[-1]
         if isinstance(tail, Tok):
             tail = Var(tail.value, loc=self.loc(tail))
@@ -439,6 +433,12 @@ class Builder(Transformer[Tok, Any]):
         n = Not(t, self.loc(tok))
         self.prefix_nots.add(id(n))
         return n
+
+    def paren(self, c: list[Any]) -> Term:
+        # Parentheses close the scope of a prefix `not` inside them.
+        t = c[0]
+        self.prefix_nots.discard(id(t))
+        return t  # type: ignore[no-any-return]
 
     def log_expr(self, c: list[Any]) -> Term:
         return _Climber(c, self).parse()
@@ -466,15 +466,22 @@ class Builder(Transformer[Tok, Any]):
     def pt_plan(self, c: list[Any]) -> Plan | Trigger:
         if isinstance(c[0], tuple):  # label, trigger, context, body
             (label, annots, loc), trigger, context, body = c
-        elif len(c) == 2:  # bel_trigger "<-" body
-            label, annots, loc = None, (), c[0].loc
-            trigger, context, body = c[0], None, c[1]
         else:
             label, annots, loc = None, (), c[0].loc
             trigger, context, body = c
         if label is None and not annots and context is None and body is None:
             return trigger  # type: ignore[no-any-return]
         return Plan(trigger, context, self._body(body), label, annots, loc=loc)
+
+    def pt_bel_plan(self, c: list[Any]) -> Plan:
+        # op literal [context] [body]: the '<-' form has no context placeholder
+        if len(c) == 3:
+            op, lit, body = c
+            context = None
+        else:
+            op, lit, context, body = c
+        trigger = self.trigger([op, None, lit])
+        return Plan(trigger, context, self._body(body), loc=self.loc(op))
 
     def pt_body(self, c: list[Any]) -> Body | Rule:
         raw, rule_body = c

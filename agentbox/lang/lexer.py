@@ -9,9 +9,15 @@ terminal the grammar declares is produced here and nothing else.
 from __future__ import annotations
 
 import re
-from typing import Final
+from collections.abc import Iterator
+from typing import Any, Final
 
-__all__ = ["KEYWORDS", "LexError", "Tok", "tokenize"]
+from lark.lexer import Lexer
+
+__all__ = ["KEYWORDS", "MAX_NESTING", "LarkLexer", "LexError", "Tok", "tokenize"]
+
+# Brackets may nest this deep; deeper text is rejected before it can exhaust Python's stack.
+MAX_NESTING = 200
 
 
 class Tok:
@@ -96,6 +102,8 @@ _SYMBOLS: Final = {
 }
 
 # Leading whitespace is consumed with each token, so it costs no iteration of its own.
+_DEPTH: Final = {"(": 1, "[": 1, "{": 1, ")": -1, "]": -1, "}": -1}
+
 _MASTER = re.compile(
     r"[ \t\f\r\n]*(?:"
     + "|".join(
@@ -107,7 +115,7 @@ _MASTER = re.compile(
             r"(?P<VAR>[A-Z][A-Za-z0-9_]*)",
             r"(?P<UNNAMEDVAR>_[A-Za-z0-9_]*)",
             r'(?P<STRING>"(?:[^"\\\n\r]|\\.)*")',
-            r"(?P<SUBPLANS_OPEN>\{(?=\s*[-+^@}]))",
+            r"(?P<SUBPLANS_OPEN>\{(?=(?:\s|//[^\n\r]*|/\*(?:.|\n|\r)*?\*/)*[-+^@}]))",
             "(?P<SYM>" + "|".join(re.escape(s) for s in _SYMBOLS) + ")",
             r"(?P<EOF>\Z)",
         ]
@@ -123,6 +131,8 @@ def tokenize(text: str) -> list[Tok]:
     match = _MASTER.match
     keywords = KEYWORDS
     symbols = _SYMBOLS
+    depth_change = _DEPTH
+    depth = 0
     pos = 0
     line = 1
     line_start = 0
@@ -156,12 +166,25 @@ def tokenize(text: str) -> list[Tok]:
         value = m.group(kind)  # type: ignore[arg-type]
         if kind == "SYM":
             kind = symbols[value]
-            if kind == "SLASH" and text.startswith("/*", start):
-                raise LexError("unterminated comment ('/*' without '*/')", line, start - line_start + 1)
+            change = depth_change.get(value)
+            if change is not None:
+                depth += change
+                if depth > MAX_NESTING:
+                    raise LexError(
+                        f"brackets nested more than {MAX_NESTING} deep",
+                        line,
+                        start - line_start + 1,
+                    )
+            elif kind == "SLASH" and text.startswith("/*", start):
+                raise LexError(
+                    "unterminated comment ('/*' without '*/')", line, start - line_start + 1
+                )
         elif kind == "ATOM":
             kind = keywords.get(value, "ATOM")
         elif kind == "QATOM":
             kind = "ATOM"
+        elif kind == "SUBPLANS_OPEN":
+            depth += 1
         append(Tok(kind, value, line, start - line_start + 1))  # type: ignore[arg-type]
         pos = end
     return out
@@ -170,9 +193,23 @@ def tokenize(text: str) -> list[Tok]:
 def _error(text: str, pos: int, line: int, column: int) -> LexError:
     ch = text[pos]
     if ch == '"':
-        return LexError("unterminated string (strings end with '\"' on the same line)", line, column)
+        return LexError(
+            "unterminated string (strings end with '\"' on the same line)", line, column
+        )
     if ch == "'":
         return LexError("unterminated quoted atom (it ends with ' on the same line)", line, column)
     if text.startswith("/*", pos):
         return LexError("unterminated comment ('/*' without '*/')", line, column)
     return LexError(f"unexpected character {ch!r}", line, column)
+
+
+class LarkLexer(Lexer):
+    """Stands in for lark's lexer when lark builds the tables: it never lexes (the parser
+    drives the tables over :func:`tokenize` itself), and with it lark checks the grammar's
+    LALR tables strictly without checking its own regular-expression lexer."""
+
+    def __init__(self, lexer_conf: Any) -> None:
+        self.lexer_conf = lexer_conf
+
+    def lex(self, lexer_state: Any, parser_state: Any) -> Iterator[Any]:
+        raise RuntimeError("agentbox tokenizes with agentbox.lang.lexer.tokenize")

@@ -14,12 +14,13 @@ from pathlib import Path
 from typing import Any
 
 from lark import Lark
+from lark.parse_tree_builder import ExpandSingleChild
 from lark.parsers.lalr_analysis import Shift
 
 from agentbox.lang.ast import Body, Directive, Item, Plan, Program, String, Term
 from agentbox.lang.builder import Builder
 from agentbox.lang.errors import AgentSpeakSyntaxError
-from agentbox.lang.lexer import KEYWORDS, LexError, Tok, tokenize
+from agentbox.lang.lexer import KEYWORDS, MAX_NESTING, LarkLexer, LexError, Tok, tokenize
 
 __all__ = [
     "MAX_NESTING",
@@ -36,11 +37,6 @@ __all__ = [
 GRAMMAR = Path(__file__).with_name("grammar.lark")
 PACKAGE_DIR = Path(__file__).resolve().parent.parent
 
-# Brackets may nest this deep; deeper text is rejected before it can exhaust Python's stack.
-MAX_NESTING = 200
-
-_OPENERS = frozenset({"LPAR", "LSQB", "LBRACE", "SUBPLANS_OPEN"})
-_CLOSERS = frozenset({"RPAR", "RSQB", "RBRACE"})
 _STARTS = ("start", "term_start", "literal_start", "body_start", "plan_start", "formula_start")
 
 
@@ -57,29 +53,36 @@ class _Tables:
         lark = Lark(
             GRAMMAR.read_text(encoding="utf-8"),
             parser="lalr",
-            lexer="basic",
+            lexer=LarkLexer,
             start=list(_STARTS),
             maybe_placeholders=True,
             transformer=builder,
+            strict=True,  # a shift/reduce conflict in the grammar is an error, not a guess
             cache=True,
         )
         inner = lark.parser.parser.parser  # ParsingFrontend -> LALR_Parser -> _Parser
         table = inner.parse_table
         callbacks = inner.callbacks
-        # Each action becomes (True, next state) for a shift or (False, (number of symbols,
-        # name of the rule, callback)) for a reduction, so the driver does no lookups by rule.
+        # Each action becomes a next state (an int) for a shift, or (number of symbols, name of
+        # the rule, callback) for a reduction, so the driver does no lookups by rule. A
+        # one-symbol rule that lark would inline (``?rule``) passes its child up unchanged:
+        # its callback is None and the driver skips the call.
         reductions: dict[Any, tuple[int, str, Any]] = {}
-        self.states: dict[Any, dict[str, tuple[bool, Any]]] = {}
+        self.states: dict[Any, dict[str, Any]] = {}
         for state, row in table.states.items():
-            new_row: dict[str, tuple[bool, Any]] = {}
+            new_row: dict[str, Any] = {}
             for symbol, (action, arg) in row.items():
                 if action is Shift:
-                    new_row[symbol] = (True, arg)
+                    new_row[symbol] = arg
                 else:
                     r = reductions.get(arg)
                     if r is None:
-                        r = reductions[arg] = (len(arg.expansion), arg.origin.name, callbacks[arg])
-                    new_row[symbol] = (False, r)
+                        size = len(arg.expansion)
+                        callback = callbacks[arg]
+                        if size == 1 and isinstance(callback, ExpandSingleChild):
+                            callback = None
+                        r = reductions[arg] = (size, arg.origin.name, callback)
+                    new_row[symbol] = r
             self.states[state] = new_row
         self.start_states: dict[str, Any] = table.start_states
         self.end_states: dict[str, Any] = table.end_states
@@ -111,13 +114,13 @@ def _viable(t: _Tables, stack: list[Any]) -> set[str]:
             act = states[sim[-1]].get(terminal)
             if act is None:
                 break
-            if act[0]:
+            if type(act) is int:
                 out.add(terminal)
                 break
-            size, origin, _ = act[1]
+            size, origin, _ = act
             if size:
                 del sim[-size:]
-            sim.append(states[sim[-1]][origin][1])
+            sim.append(states[sim[-1]][origin])
             if terminal == "$END" and sim[-1] in t.end_states.values():
                 out.add(terminal)
                 break
@@ -135,15 +138,8 @@ def _drive(t: _Tables, tokens: list[Tok], start: str, end: Tok) -> Any:
     states = t.states
     state_stack = [t.start_states[start]]
     value_stack: list[Any] = []
-    depth = 0
     for tok in tokens:
         ttype = tok.type
-        if ttype in _OPENERS:
-            depth += 1
-            if depth > MAX_NESTING:
-                raise _Nesting(tok)
-        elif ttype in _CLOSERS:
-            depth -= 1
         while True:
             row = states[state_stack[-1]]
             act = row.get(ttype)
@@ -152,12 +148,15 @@ def _drive(t: _Tables, tokens: list[Tok], start: str, end: Tok) -> Any:
                 act = row.get(alt) if alt is not None else None
                 if act is None:
                     raise _Unexpected(tok, state_stack)
-            is_shift, arg = act
-            if is_shift:
-                state_stack.append(arg)
+            if type(act) is int:
+                state_stack.append(act)
                 value_stack.append(tok)
                 break
-            size, origin, callback = arg
+            size, origin, callback = act
+            if callback is None:  # a one-symbol rule that passes its value up
+                state_stack.pop()
+                state_stack.append(states[state_stack[-1]][origin])
+                continue
             if size:
                 children = value_stack[-size:]
                 del state_stack[-size:]
@@ -165,30 +164,26 @@ def _drive(t: _Tables, tokens: list[Tok], start: str, end: Tok) -> Any:
             else:
                 children = []
             value_stack.append(callback(children))
-            state_stack.append(states[state_stack[-1]][origin][1])
+            state_stack.append(states[state_stack[-1]][origin])
     end_state = t.end_states[start]
     while True:
-        row = states[state_stack[-1]]
-        act = row.get("$END")
+        act = states[state_stack[-1]].get("$END")
         if act is None:
             raise _Unexpected(end, state_stack)
-        size, origin, callback = act[1]
-        if size:
-            children = value_stack[-size:]
-            del state_stack[-size:]
-            del value_stack[-size:]
+        size, origin, callback = act
+        if callback is None:
+            state_stack.pop()
         else:
-            children = []
-        value_stack.append(callback(children))
-        state_stack.append(states[state_stack[-1]][origin][1])
+            if size:
+                children = value_stack[-size:]
+                del state_stack[-size:]
+                del value_stack[-size:]
+            else:
+                children = []
+            value_stack.append(callback(children))
+        state_stack.append(states[state_stack[-1]][origin])
         if state_stack[-1] == end_state:
             return value_stack[-1]
-
-
-class _Nesting(Exception):
-    def __init__(self, tok: Tok) -> None:
-        super().__init__(tok.type)
-        self.tok = tok
 
 
 _builder = Builder()
@@ -358,9 +353,6 @@ def _parse(text: str, start: str, file: str) -> Any:
             if hint:
                 msg += hint
             raise error(msg, tok.line, tok.column) from None
-        except _Nesting as e:
-            msg = f"brackets nested more than {MAX_NESTING} deep"
-            raise error(msg, e.tok.line, e.tok.column) from None
         except RecursionError:
             raise error("the text is nested too deeply to process", 1, 1) from None
         finally:
@@ -433,7 +425,12 @@ def _include(
         raise fail('include needs a file name as a string, e.g. { include("lib.asl") }')
     name = d.args[0].value
     here = Path(source).parent if source and not source.startswith("<") else Path.cwd()
-    candidates = [here / name, *(Path(p) / name for p in include_path)]
+    if name.startswith("$jasonJar/"):
+        # Jason's name for files inside its own jar: look for them on the include path.
+        rest = name[len("$jasonJar/") :]
+        candidates = [Path(p) / n for p in include_path for n in (rest, Path(rest).name)]
+    else:
+        candidates = [here / name, *(Path(p) / name for p in include_path)]
     target = next((c for c in candidates if c.is_file()), None)
     if target is None:
         searched = ", ".join(str(c.parent) for c in candidates)

@@ -59,7 +59,15 @@ _KEYWORDS = frozenset({"if", "elif", "else", "for", "while", "not", "div", "mod"
 # Binding strength of each expression form; higher binds tighter.
 _OR, _AND, _NOT, _REL, _ADD, _MUL, _POW, _UNARY, _ATOMIC = range(9)
 _ARITH_PREC = {"+": _ADD, "-": _ADD, "*": _MUL, "/": _MUL, "div": _MUL, "mod": _MUL, "**": _POW}
-_STR_ESCAPES = {"\n": "\\n", "\t": "\\t", "\r": "\\r", "\b": "\\b", "\f": "\\f", '"': '\\"', "\\": "\\\\"}
+_STR_ESCAPES = {
+    "\n": "\\n",
+    "\t": "\\t",
+    "\r": "\\r",
+    "\b": "\\b",
+    "\f": "\\f",
+    '"': '\\"',
+    "\\": "\\\\",
+}
 
 
 def format_number(value: int | float) -> str:
@@ -189,7 +197,15 @@ def _prefix(negated: bool, ns: Term | None) -> str:
 
 
 def _struct(s: Struct) -> str:
-    head = _prefix(s.negated, s.ns) + _quote_atom(s.functor)
+    name = _quote_atom(s.functor)
+    if name[0] != "'":
+        plain = not s.args and not s.annots and not s.negated and s.ns is None
+        # `true(1)` would read as the literal true, `.a[x]` as an annotated internal action.
+        if (s.functor in ("true", "false") and not plain) or (
+            "." in s.functor and (s.annots or s.negated)
+        ):
+            name = "'" + s.functor + "'"
+    head = _prefix(s.negated, s.ns) + name
     if s.args:
         head += "(" + ",".join(_term(a, _OR) for a in s.args) + ")"
     return head + _annots(s.annots)
@@ -265,7 +281,9 @@ def _formula(f: Formula, indent: int) -> str:
         if f.kind is DeedKind.TEST:
             return "?" + format_term(f.term)
         if prefix:
-            return prefix + _term(f.term, _ATOMIC)
+            text = _term(f.term, _ATOMIC)
+            # `+<` before `::p` would read as `+` `<:` ...
+            return prefix + (" " if text[0] == ":" else "") + text
         return format_term(f.term)
     if isinstance(f, If):
         pad = " " * indent
@@ -289,7 +307,7 @@ def _formula(f: Formula, indent: int) -> str:
 def _branch(body: Body, join: str, indent: int) -> str:
     if len(body) == 1:
         f = body[0]
-        if not isinstance(f, Fork) or (join == "or" and f.join == "and"):
+        if isinstance(f, Deed) or (isinstance(f, Fork) and join == "or" and f.join == "and"):
             return _formula(f, indent)
     return "(" + "; ".join(_formula(g, indent) for g in body) + ")"
 
@@ -311,10 +329,10 @@ def print_body(body: Body, indent: int = 0) -> str:
 def print_plan(p: Plan) -> str:
     """A plan laid out on several lines::
 
-        @label[atomic]
-        +!g(X) : c(X)
-           <- a;
-              b.
+    @label[atomic]
+    +!g(X) : c(X)
+       <- a;
+          b.
     """
     lines = []
     label = _label(p)

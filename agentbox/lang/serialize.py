@@ -85,7 +85,12 @@ def to_json(node: Any) -> Any:
         kind = "arith" if isinstance(node, BinOp) else "rel"
         return _loc(
             node,
-            {"type": kind, "op": node.op.value, "left": to_json(node.left), "right": to_json(node.right)},
+            {
+                "type": kind,
+                "op": node.op.value,
+                "left": to_json(node.left),
+                "right": to_json(node.right),
+            },
         )
     if isinstance(node, And | Or):
         kind = "and" if isinstance(node, And) else "or"
@@ -98,10 +103,17 @@ def to_json(node: Any) -> Any:
     if isinstance(node, Trigger):
         return _loc(
             node,
-            {"type": "trigger", "op": node.op.value, "kind": node.type.name.lower(), "literal": to_json(node.literal)},
+            {
+                "type": "trigger",
+                "op": node.op.value,
+                "kind": node.type.name.lower(),
+                "literal": to_json(node.literal),
+            },
         )
     if isinstance(node, Deed):
-        return _loc(node, {"type": "deed", "kind": node.kind.name.lower(), "term": to_json(node.term)})
+        return _loc(
+            node, {"type": "deed", "kind": node.kind.name.lower(), "term": to_json(node.term)}
+        )
     if isinstance(node, If):
         out = {
             "type": "if",
@@ -112,9 +124,14 @@ def to_json(node: Any) -> Any:
         return _loc(node, out)
     if isinstance(node, While | For):
         kind = "while" if isinstance(node, While) else "for"
-        return _loc(node, {"type": kind, "condition": to_json(node.condition), "body": to_json(node.body)})
+        return _loc(
+            node, {"type": kind, "condition": to_json(node.condition), "body": to_json(node.body)}
+        )
     if isinstance(node, Fork):
-        return _loc(node, {"type": "fork", "join": node.join, "branches": [to_json(b) for b in node.branches]})
+        return _loc(
+            node,
+            {"type": "fork", "join": node.join, "branches": [to_json(b) for b in node.branches]},
+        )
     if isinstance(node, Plan):
         out = {"type": "plan"}
         if node.label is not None:

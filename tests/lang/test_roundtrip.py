@@ -1,0 +1,43 @@
+"""Printing then parsing gives back the same AST, for terms, bodies, plans and programs."""
+
+from __future__ import annotations
+
+from hypothesis import HealthCheck, given, settings
+
+from agentbox.lang.ast import Plan, Program, Term
+from agentbox.lang.parser import parse_body, parse_plan, parse_program, parse_term
+from agentbox.lang.printer import format_term, print_body, print_plan, print_program
+
+from . import strategies as S
+
+SETTINGS = settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+
+
+@SETTINGS
+@given(S.small_repr(S.terms)())
+def test_terms_read_back(t: Term) -> None:
+    text = format_term(t)
+    assert parse_term(text) == t, text
+
+
+@SETTINGS
+@given(S.small_repr(S.bodies)(S.terms(4)))
+def test_bodies_read_back(body: tuple) -> None:
+    text = print_body(body)
+    assert parse_body(text) == body, text
+
+
+@SETTINGS
+@given(S.small_repr(S.plans)())
+def test_plans_read_back(p: Plan) -> None:
+    text = print_plan(p)
+    assert parse_plan(text) == p, text
+
+
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(S.small_repr(S.programs)())
+def test_programs_read_back(program: Program) -> None:
+    text = print_program(program)
+    again = parse_program(text, resolve_includes=False)
+    assert again == program, text
+    assert print_program(again) == text
