@@ -95,10 +95,16 @@ class Loc:
 
 
 class Term:
-    """Base class of every term. ``ground`` is true when the term contains no variable."""
+    """Base class of every term.
+
+    ``ground`` is true when the term contains no variable; ``inert`` when, moreover, it has
+    nothing to evaluate (no arithmetic, no function call), so that applying any substitution
+    leaves it unchanged — the reasoning engine skips such terms without looking inside.
+    """
 
     __slots__ = ()
     ground: bool
+    inert: bool
     loc: Loc | None
 
 
@@ -107,6 +113,7 @@ class Number(Term):
 
     __slots__ = ("loc", "value")
     ground = True
+    inert = True
 
     def __init__(self, value: int | float, loc: Loc | None = None) -> None:
         self.value: Final = value
@@ -127,6 +134,7 @@ class String(Term):
 
     __slots__ = ("loc", "value")
     ground = True
+    inert = True
 
     def __init__(self, value: str, loc: Loc | None = None) -> None:
         self.value: Final = value
@@ -152,6 +160,7 @@ class Var(Term):
 
     __slots__ = ("annots", "loc", "name", "negated", "ns")
     ground = False
+    inert = False
 
     def __init__(
         self,
@@ -195,7 +204,7 @@ class Struct(Term):
     contain a ``.`` name internal actions (``.print``) or functions (``math.sqrt``).
     """
 
-    __slots__ = ("_hash", "annots", "args", "functor", "ground", "loc", "negated", "ns")
+    __slots__ = ("_hash", "annots", "args", "functor", "ground", "inert", "loc", "negated", "ns")
 
     def __init__(
         self,
@@ -212,19 +221,24 @@ class Struct(Term):
         self.negated: Final = negated
         self.ns: Final = ns
         self.loc = loc
-        ground = True
+        ground = inert = True
         for a in args:
-            if not a.ground:
-                ground = False
-                break
-        if ground:
-            for a in annots:
+            if not a.inert:
+                inert = False
                 if not a.ground:
                     ground = False
                     break
+        if ground:
+            for a in annots:
+                if not a.inert:
+                    inert = False
+                    if not a.ground:
+                        ground = False
+                        break
         if ground and ns is not None and not ns.ground:
             ground = False
         self.ground = ground
+        self.inert = ground and inert and "." not in functor
         self._hash: int | None = None
 
     @property
@@ -298,7 +312,7 @@ class ListTerm(Term):
     ``[a,b]`` are the same term.
     """
 
-    __slots__ = ("_hash", "ground", "items", "loc", "tail")
+    __slots__ = ("_hash", "ground", "inert", "items", "loc", "tail")
 
     def __init__(
         self, items: tuple[Term, ...], tail: Term | None = None, loc: Loc | None = None
@@ -310,12 +324,16 @@ class ListTerm(Term):
         self.tail: Final[Term | None] = tail
         self.loc = loc
         ground = tail is None or tail.ground
+        inert = ground
         if ground:
             for t in items:
-                if not t.ground:
-                    ground = False
-                    break
+                if not t.inert:
+                    inert = False
+                    if not t.ground:
+                        ground = False
+                        break
         self.ground = ground
+        self.inert = inert
         self._hash: int | None = None
 
     def __eq__(self, other: object) -> bool:
@@ -380,6 +398,7 @@ class _Node(Term):
     __slots__ = ("_hash", "ground", "loc")
     _fields: tuple[str, ...] = ()
     _hash: int | None
+    inert = False
 
     def _key(self) -> tuple[object, ...]:
         return tuple(getattr(self, f) for f in self._fields)
@@ -712,6 +731,7 @@ class CodeTerm(_Record, Term):
     __slots__ = ("code", "loc")
     _fields = ("code",)
     ground = False
+    inert = False
 
     def __init__(self, code: Plan | Trigger | Body | Rule, loc: Loc | None = None) -> None:
         self.code: Final = code

@@ -212,7 +212,9 @@ def _struct(s: Struct) -> str:
 
 
 def _var(v: Var) -> str:
-    return _prefix(v.negated, v.ns) + v.name + _annots(v.annots)
+    # variables the engine renamed ("#1") print as Jason prints renamed ones ("_1")
+    name = v.name if v.name[0] != "#" else "_" + v.name[1:]
+    return _prefix(v.negated, v.ns) + name + _annots(v.annots)
 
 
 def _list(lt: ListTerm) -> str:

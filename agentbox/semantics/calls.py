@@ -1,0 +1,168 @@
+"""How a plan body calls an internal action, and what an internal action may do.
+
+An internal action gets a :class:`Call`: its arguments (instantiated), the substitution, the
+belief base and a few operations on the agent (output text, suspend the intention, drop
+intentions, send messages...). It returns True (go on with ``call.subst``), False (the action
+fails: the goal fails with ``error(ia_failed)``), or an iterator of substitutions (the first is
+taken; none is a failure). Internal actions that only answer questions (``.member``) are
+written once as query functions and serve in contexts, rules and bodies alike.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from typing import TYPE_CHECKING, Any
+
+from agentbox.lang.ast import CodeTerm, Deed, DeedKind, Plan, Struct, Term
+from agentbox.semantics.errors import ReasoningError
+from agentbox.semantics.state import IM, Cont, Intention, Waiting
+from agentbox.semantics.terms import Subst, resolve, unify
+
+if TYPE_CHECKING:
+    from agentbox.semantics.beliefs import BeliefBase
+    from agentbox.semantics.logic import Query
+    from agentbox.semantics.step import Step
+
+__all__ = ["Call", "plan_term_change", "run_internal_action"]
+
+
+class Call:
+    """One call of an internal action from a plan body."""
+
+    __slots__ = ("args", "deed", "done", "im", "intention", "raw", "step", "subst", "suspended")
+
+    def __init__(self, step: Step, intention: Intention, im: IM, deed: Deed) -> None:
+        self.step = step
+        self.intention = intention
+        self.im = im
+        self.deed = deed
+        term = deed.term
+        self.raw: tuple[Term, ...] = term.args if isinstance(term, Struct) else ()
+        q = step.query
+        self.args = tuple(resolve(a, im.subst, q) for a in self.raw)
+        self.subst: Subst = im.subst
+        self.suspended: Waiting | None = None
+        # set when the action took care of the current intention itself (dropped it, ...)
+        self.done = False
+
+    # ---- reading ---------------------------------------------------------------------------
+
+    @property
+    def query(self) -> Query:
+        return self.step.query
+
+    @property
+    def beliefs(self) -> BeliefBase:
+        return self.step.beliefs
+
+    @property
+    def name(self) -> str:
+        """The agent's name."""
+        return self.step.config.name
+
+    @property
+    def clock(self) -> int:
+        return self.step.clock
+
+    def value(self, t: Term) -> Term:
+        """``t`` instantiated under the current substitution."""
+        return resolve(t, self.subst, self.step.query)
+
+    # ---- binding ---------------------------------------------------------------------------
+
+    def unify(self, a: Term, b: Term) -> bool:
+        """Unify ``a`` and ``b``, keeping the bindings on success."""
+        s = unify(a, b, self.subst, self.step.query)
+        if s is None:
+            return False
+        self.subst = s
+        return True
+
+    def bind(self, index: int, value: Term) -> bool:
+        """Unify argument ``index`` (as written) with ``value``."""
+        return self.unify(self.raw[index], value)
+
+    # ---- effects ---------------------------------------------------------------------------
+
+    def output(self, text: str) -> None:
+        """Text for the agent's console (``[agent] text``)."""
+        self.step.outputs += (text,)
+
+    def set_beliefs(self, bb: BeliefBase) -> None:
+        self.step.set_beliefs(bb)
+
+    def suspend(self, reason: str, until: int = 0, key: Any = None) -> None:
+        """Set the calling intention aside (past this action when ``reason`` is ``wait``)."""
+        self.suspended = Waiting(self.intention.replace_top(self.im.with_body(self.im.body, self.subst)), reason, until, key)
+
+    def fail(self, kind: str, message: str) -> ReasoningError:
+        return ReasoningError(kind, message)
+
+
+def run_internal_action(step: Step, i: Intention, im: IM, d: Deed) -> None:
+    """Execute the internal action of body formula ``d`` (ExecInt's internal action branch)."""
+    from agentbox.semantics.rules import _continue, _show
+
+    term = d.term
+    assert isinstance(term, Struct)
+    name = term.functor
+    action = step.config.body_actions.get(name)
+    if action is None:
+        query_fn = step.config.query_actions.get(name)
+        if query_fn is None:
+            raise ReasoningError("unknown_internal_action", f"there is no internal action {name}")
+        answer = next(iter(query_fn(term.args, im.subst, step.query)), None)
+        if answer is None:
+            raise ReasoningError("ia_failed", f"{_show(resolve(term, im.subst, step.query))} failed")
+        from agentbox.semantics.rules import settle
+
+        _continue(step, i, im.with_body(im.body.next if im.body else None, settle(im.plan, answer, step.query)))
+        return
+    call = Call(step, i, im, d)
+    result = action(call)
+    if result is None or result is False:
+        raise ReasoningError("ia_failed", f"{_show(resolve(term, im.subst, step.query))} failed")
+    if result is not True:
+        answer = next(iter(result), None)
+        if answer is None:
+            raise ReasoningError("ia_failed", f"{_show(resolve(term, im.subst, step.query))} failed")
+        call.subst = answer
+    if call.done:
+        return
+    if call.suspended is not None:
+        step.waiting += (call.suspended,)
+        return
+    from agentbox.semantics.rules import settle
+
+    _continue(step, i, im.with_body(im.body.next if im.body else None, settle(im.plan, call.subst, step.query)))
+
+
+def plan_term_change(step: Step, i: Intention, im: IM, d: Deed, term: CodeTerm) -> None:
+    """``+{ plan }`` adds a plan (``+>`` at the end), ``-{ plan }`` removes it, as Jason's
+    parser turns them into ``.add_plan`` / ``.remove_plan``."""
+    from agentbox.semantics.rules import _advance, _continue
+
+    code = term.code
+    if not isinstance(code, Plan):
+        raise ReasoningError("body_var_not_literal", "only a plan can be added or removed with + or -")
+    if d.kind in (DeedKind.ADD_BEL, DeedKind.ADD_BEL_BEGIN, DeedKind.ADD_BEL_END, DeedKind.ADD_BEL_NEW_FOCUS):
+        step.plans = step.plans.add(code, at_end=d.kind is not DeedKind.ADD_BEL_BEGIN)
+    elif isinstance(code.label, str):
+        step.plans = step.plans.remove(code.label)
+    else:
+        kept = [p.plan for p in step.plans.plans if p.plan != code]
+        from agentbox.semantics.program import PlanLibrary
+
+        step.plans = PlanLibrary.of(kept)
+    _continue(step, i, _advance(im))
+
+
+def answers(it: Iterator[Subst] | bool) -> Iterator[Subst]:
+    """Helper for query functions written as generators."""
+    if isinstance(it, bool):
+        return iter(())
+    return it
+
+
+def body_of(formulas: tuple[Any, ...], rest: Cont | None) -> Cont | None:
+    return Cont.of(formulas, rest)

@@ -1,0 +1,137 @@
+"""One reasoning cycle as a pure function: a state and its inputs to its successor states.
+
+``cycle`` runs Jason's cycle — sense (StartRC, BUF, ProcMsg), deliberate (SelEv, RelPl,
+ApplPl, SelAppl, AddIM) and act (ProcAct, SelInt, ExecInt, ClrInt) — over an immutable
+:class:`AgentState`, and returns each successor with the :class:`Transition` that records the
+rules fired, the event, plan and intention chosen, the actions emitted, the beliefs added and
+removed, the messages sent and the text printed. With a deterministic selection there is one
+successor; with :class:`~agentbox.semantics.selection.AllChoices` there is one per choice.
+
+The same function runs agents (:mod:`agentbox.runtime`) and is explored by the checker
+(:mod:`agentbox.verify`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+
+from agentbox.lang.ast import Struct
+from agentbox.semantics.rules import (
+    _requeue,
+    add_im,
+    appl_pl,
+    exec_int,
+    no_applicable_plan,
+    perceive,
+    proc_act,
+    proc_msg,
+    rel_pl,
+    sel_appl,
+    sel_ev,
+    sel_int,
+    start_cycle,
+)
+from agentbox.semantics.rules import _wake as wake
+from agentbox.semantics.selection import JasonSelection, Selection
+from agentbox.semantics.state import AgentState, Message
+from agentbox.semantics.step import Step, Transition
+
+__all__ = ["JASON", "cycle", "reason", "run_cycle"]
+
+JASON = JasonSelection()
+
+
+def cycle(
+    state: AgentState,
+    selection: Selection = JASON,
+    percepts: Iterable[Struct] | None = None,
+    messages: Sequence[Message] = (),
+    feedback: Iterable[tuple[int, bool, str]] = (),
+) -> list[tuple[Transition, AgentState]]:
+    """Every successor of ``state`` after one reasoning cycle.
+
+    ``percepts``: the environment's current percepts (None: do not perceive this cycle);
+    ``messages``: newly delivered messages; ``feedback``: results ``(action id, succeeded,
+    reason)`` of actions the state had sent.
+    """
+    step = Step.start(state, tuple(feedback))
+    return [(s.transition(), s.state()) for s in reason(step, selection, percepts, messages)]
+
+
+def run_cycle(
+    state: AgentState,
+    selection: Selection = JASON,
+    percepts: Iterable[Struct] | None = None,
+    messages: Sequence[Message] = (),
+    feedback: Iterable[tuple[int, bool, str]] = (),
+) -> tuple[Transition, AgentState]:
+    """The successor under a deterministic selection."""
+    (only,) = cycle(state, selection, percepts, messages, feedback)
+    return only
+
+
+def reason(
+    step: Step,
+    selection: Selection,
+    percepts: Iterable[Struct] | None = None,
+    messages: Sequence[Message] = (),
+) -> list[Step]:
+    """One reasoning cycle on a working step: the finished steps, one per choice.
+
+    With a deterministic selection the result is ``[step]`` itself, so a runner can keep one
+    working step for a whole run (:meth:`Step.next_cycle` between cycles) and build states
+    only when it needs them.
+    """
+    step.clock += step.config.tick
+    if step.waiting:
+        start_cycle(step)
+    if messages:
+        step.mailbox += tuple(messages)
+    if percepts is not None:
+        perceive(step, percepts)
+    if step.mailbox:
+        proc_msg(step)
+    if step.waiting and (step.events or step.added or step.removed):
+        wake(step)
+    out: list[Step] = []
+    for s in _deliberate(step, selection):
+        if s.feedback:
+            cleared = proc_act(s)
+            if cleared is not None:
+                _requeue(s, cleared)
+        out.extend(sel_int(s, selection))
+    for s in out:
+        exec_int(s)
+    return out
+
+
+def _deliberate(step: Step, selection: Selection) -> list[Step]:
+    """SelEv → RelPl → ApplPl → SelAppl → AddIM, selecting again after an external event
+    nobody handles is discarded (Jason goes back to SelEv within the same cycle)."""
+    out: list[Step] = []
+    todo = [step]
+    while todo:
+        s = todo.pop()
+        s.event = None
+        for s1 in sel_ev(s, selection):
+            if s1.event is None:
+                out.append(s1)
+                continue
+            candidates = rel_pl(s1)
+            if not candidates:
+                if no_applicable_plan(s1, relevant=False):
+                    todo.append(s1)
+                else:
+                    out.append(s1)
+                continue
+            chosen = sel_appl(s1, selection, appl_pl(s1, candidates, selection.wanted))
+            if not chosen:
+                if no_applicable_plan(s1, relevant=True):
+                    todo.append(s1)
+                else:
+                    out.append(s1)
+                continue
+            for s2 in chosen:
+                add_im(s2)
+                out.append(s2)
+    return out

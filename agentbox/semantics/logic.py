@@ -1,0 +1,318 @@
+"""Logical consequence: answering queries over beliefs and rules, with backtracking.
+
+``solve(formula, s, q)`` yields every substitution under which ``formula`` follows from the
+belief base, in Jason's order: beliefs and rules of a predicate in the base's order, ``&`` left
+to right, ``|`` left then right. ``not f`` succeeds (binding nothing) when ``f`` has no answer.
+Relational operators compare numbers by value and other terms by the standard order; ``=``
+unifies and ``=..`` converts between a literal and ``[functor, [args], [annotations]]``.
+Internal actions usable in contexts and rules (``.member``, ``.length``...) answer through the
+registry the query carries.
+
+Rules and non-ground facts are renamed apart at each use. A query that goes deeper than
+``Query.max_depth`` rule calls stops with a :class:`RecursionLimit` error naming the rule.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator
+from typing import TYPE_CHECKING, Any
+
+from agentbox.lang.ast import (
+    FALSE,
+    NIL,
+    TRUE,
+    And,
+    BinOp,
+    ListTerm,
+    Not,
+    Number,
+    Or,
+    RelExpr,
+    RelOp,
+    Rule,
+    String,
+    Struct,
+    Term,
+    UnaryMinus,
+    Var,
+    atom,
+)
+from agentbox.lang.order import order_key, sorted_annots
+from agentbox.semantics.errors import ReasoningError, RecursionLimit
+from agentbox.semantics.terms import Subst, deref, free_vars, resolve, substitute, unify
+
+if TYPE_CHECKING:
+    from agentbox.semantics.beliefs import BeliefBase
+
+__all__ = ["DEFAULT_MAX_DEPTH", "Query", "QueryFunction", "solve", "solve_first"]
+
+DEFAULT_MAX_DEPTH = 400
+
+# An internal action used in a query: (arguments as written, substitution, query) -> answers.
+QueryFunction = Callable[[tuple[Term, ...], Subst, "Query"], Iterator[Subst]]
+
+
+class Query:
+    """What a query needs: the beliefs, the internal actions and functions it may call, and a
+    counter for renaming rules apart. One is made per reasoning step."""
+
+    __slots__ = ("beliefs", "counter", "depth", "functions_table", "max_depth", "query_actions", "step")
+
+    def __init__(
+        self,
+        beliefs: BeliefBase,
+        query_actions: dict[str, QueryFunction],
+        functions: dict[tuple[str, int], Callable[[tuple[Term, ...], Query], Term]],
+        max_depth: int = DEFAULT_MAX_DEPTH,
+    ) -> None:
+        self.beliefs = beliefs
+        self.query_actions = query_actions
+        self.functions_table = functions
+        self.max_depth = max_depth
+        self.counter = 0
+        self.depth = 0
+        # the reasoning step this query belongs to (clock, random numbers, .set/.queue objects)
+        self.step: Any = None
+
+    # the Evaluator protocol of agentbox.semantics.terms
+    def function(self, name: str, arity: int) -> Callable[[tuple[Term, ...]], Term] | None:
+        f = self.functions_table.get((name, arity))
+        if f is None:
+            return None
+        return lambda args: f(args, self)
+
+    def fresh(self, names: list[str]) -> dict[str, Term]:
+        """A renaming of ``names`` apart from every other variable of this query."""
+        self.counter += 1
+        n = self.counter
+        return {name: Var(f"#r{n}_{name}") for name in names}
+
+
+_RULE_VARS: dict[Rule, list[str]] = {}
+
+
+def _rule_vars(rule: Rule) -> list[str]:
+    names = _RULE_VARS.get(rule)
+    if names is None:
+        names = free_vars(rule.body, None, free_vars(rule.head))
+        _RULE_VARS[rule] = names
+    return names
+
+
+def solve_first(formula: Term, s: Subst, q: Query) -> Subst | None:
+    """The first answer to ``formula``, or None."""
+    for answer in solve(formula, s, q):
+        return answer
+    return None
+
+
+def solve(formula: Term, s: Subst, q: Query) -> Iterator[Subst]:
+    """Every substitution extending ``s`` under which ``formula`` holds."""
+    t = formula
+    tt = type(t)
+    if tt is Var:
+        t = deref(t, s)
+        tt = type(t)
+        if tt is Var:
+            raise ReasoningError("unbound_variable", f"the variable {t.name} has no value to query")  # type: ignore[attr-defined]
+    if tt is Struct:
+        return _literal(t, s, q)  # type: ignore[arg-type]
+    if tt is And:
+        return _and(t, s, q)  # type: ignore[arg-type]
+    if tt is RelExpr:
+        return _relational(t, s, q)  # type: ignore[arg-type]
+    if tt is Not:
+        return _not(t, s, q)  # type: ignore[arg-type]
+    if tt is Or:
+        return _or(t, s, q)  # type: ignore[arg-type]
+    from agentbox.lang.printer import format_term
+
+    raise ReasoningError("invalid_query", f"{format_term(t)} is not a formula that can be queried")
+
+
+def _and(t: And, s: Subst, q: Query) -> Iterator[Subst]:
+    right = t.right
+    for s1 in solve(t.left, s, q):
+        yield from solve(right, s1, q)
+
+
+def _or(t: Or, s: Subst, q: Query) -> Iterator[Subst]:
+    yield from solve(t.left, s, q)
+    yield from solve(t.right, s, q)
+
+
+def _not(t: Not, s: Subst, q: Query) -> Iterator[Subst]:
+    for _ in solve(t.operand, s, q):
+        return
+    yield s
+
+
+def _literal(lit: Struct, s: Subst, q: Query) -> Iterator[Subst]:
+    functor = lit.functor
+    if not lit.args and not lit.annots and lit.ns is None and not lit.negated:
+        if functor == "true":
+            return iter((s,))
+        if functor == "false":
+            return iter(())
+    if "." in functor:
+        qa = q.query_actions.get(functor)
+        if qa is None:
+            raise ReasoningError(
+                "unknown_internal_action",
+                f"there is no internal action {functor} usable in a query (context or rule)",
+            )
+        return qa(lit.args, s, q)
+    return _beliefs(lit, s, q)
+
+
+def _beliefs(lit: Struct, s: Subst, q: Query) -> Iterator[Subst]:
+    first: Term | None = None
+    if lit.args:
+        a0 = lit.args[0]
+        if not a0.inert:
+            a0 = resolve(a0, s, q)
+        if a0.ground:
+            first = a0
+    annots_open = bool(lit.annots) and not all(a.ground for a in lit.annots)
+    for item in q.beliefs.candidates(lit, first):
+        if type(item) is Struct:
+            fact: Struct = item  # type: ignore[assignment]
+            if not fact.ground:
+                fact = substitute(fact, q.fresh(free_vars(fact)))  # type: ignore[assignment]
+            if annots_open and fact.annots:
+                yield from _with_annots(lit, fact, s, q)
+            else:
+                s1 = unify(lit, fact, s, q)
+                if s1 is not None:
+                    yield s1
+        else:
+            yield from _rule(lit, item, s, q)  # type: ignore[arg-type]
+
+
+def _with_annots(lit: Struct, fact: Struct, s: Subst, q: Query) -> Iterator[Subst]:
+    """Every way the query's annotations (some with variables) match the belief's."""
+    bare = Struct(lit.functor, lit.args, (), lit.negated, lit.ns)
+    s0 = unify(bare, fact, s, q)
+    if s0 is None:
+        return
+    yield from _match_annots(lit.annots, 0, fact.annots, s0, q)
+
+
+def _match_annots(
+    mine: tuple[Term, ...], i: int, theirs: tuple[Term, ...], s: Subst, q: Query
+) -> Iterator[Subst]:
+    if i == len(mine):
+        yield s
+        return
+    for a in theirs:
+        s1 = unify(mine[i], a, s, q)
+        if s1 is not None:
+            yield from _match_annots(mine, i + 1, theirs, s1, q)
+
+
+def _rule(lit: Struct, rule: Rule, s: Subst, q: Query) -> Iterator[Subst]:
+    renaming = q.fresh(_rule_vars(rule))
+    head = substitute(rule.head, renaming)
+    s1 = unify(lit, head, s, q)
+    if s1 is None:
+        return
+    if q.depth >= q.max_depth:
+        from agentbox.lang.printer import format_term
+
+        raise RecursionLimit(f"{format_term(rule.head)} :- ...", q.max_depth)
+    body = substitute(rule.body, renaming)
+    q.depth += 1
+    try:
+        yield from solve(body, s1, q)
+    finally:
+        q.depth -= 1
+
+
+# ---- relational expressions -------------------------------------------------------------------
+
+
+def _relational(r: RelExpr, s: Subst, q: Query) -> Iterator[Subst]:
+    op = r.op
+    left = resolve(r.left, s, q)
+    right = resolve(r.right, s, q)
+    if op is RelOp.UNIFY:
+        s1 = unify(left, right, s, q)
+        if s1 is not None:
+            yield s1
+        return
+    if op is RelOp.EQ:
+        if left == right:
+            yield s
+        return
+    if op is RelOp.NE:
+        if left != right:
+            yield s
+        return
+    if op is RelOp.UNIV:
+        yield from _univ(left, right, s, q)
+        return
+    if compare(op, left, right):
+        yield s
+
+
+def compare(op: RelOp, left: Term, right: Term) -> bool:
+    """``left op right`` for ``< <= > >=``: numbers by value, other terms by the standard order."""
+    if type(left) is Number and type(right) is Number:
+        x: Any = left.value
+        y: Any = right.value
+    else:
+        for side in (left, right):
+            if type(side) in (BinOp, UnaryMinus) or not side.ground:
+                from agentbox.lang.printer import format_term
+
+                raise ReasoningError(
+                    "arithmetic_error",
+                    f"cannot compare {format_term(left)} {op.value} {format_term(right)}: "
+                    "a variable has no value",
+                )
+        x, y = order_key(left), order_key(right)
+    if op is RelOp.LT:
+        return x < y  # type: ignore[no-any-return]
+    if op is RelOp.LE:
+        return x <= y  # type: ignore[no-any-return]
+    if op is RelOp.GT:
+        return x > y  # type: ignore[no-any-return]
+    return x >= y  # type: ignore[no-any-return]
+
+
+def _univ(left: Term, right: Term, s: Subst, q: Query) -> Iterator[Subst]:
+    """``p(a)[x] =.. [p, [a], [x]]``: a literal and its functor, arguments and annotations."""
+    if type(left) is Struct:
+        lit: Struct = left  # type: ignore[assignment]
+        name = ("~" if lit.negated else "") + lit.functor
+        as_list = ListTerm((atom(name), ListTerm(lit.args), ListTerm(lit.annots)))
+        s1 = unify(as_list, right, s, q)
+        if s1 is not None:
+            yield s1
+        return
+    if type(right) is ListTerm and right.items and right.tail is None:  # type: ignore[attr-defined]
+        items = right.items  # type: ignore[attr-defined]
+        head = items[0]
+        if type(head) is Struct and not head.args:
+            name = head.functor  # type: ignore[attr-defined]
+            negated = name.startswith("~")
+            args = items[1] if len(items) > 1 else NIL
+            annots = items[2] if len(items) > 2 else NIL
+            if type(args) is ListTerm and type(annots) is ListTerm:
+                built = Struct(name.lstrip("~"), args.items, sorted_annots(annots.items), negated)  # type: ignore[attr-defined]
+                s1 = unify(left, built, s, q)
+                if s1 is not None:
+                    yield s1
+                return
+        if type(head) in (Number, String) and len(items) == 1:
+            s1 = unify(left, head, s, q)
+            if s1 is not None:
+                yield s1
+            return
+    from agentbox.lang.printer import format_term
+
+    raise ReasoningError(
+        "invalid_univ", f"=.. needs a literal or a list [functor, [args], [annots]]: {format_term(left)} =.. {format_term(right)}"
+    )
+
+

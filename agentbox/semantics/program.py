@@ -1,0 +1,359 @@
+"""From a parsed program to an agent: the plan library, the configuration, the initial state.
+
+Initial beliefs are added as Jason adds them — each makes a ``+b`` event, beliefs with free
+variables become rules, annotations default to ``source(self)`` — then the initial goals become
+``+!g`` events in source order. (Jason adds the initial beliefs in reverse order so that the
+belief base ends up in source order; their events therefore come in reverse source order too,
+and so they do here.)
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+from pathlib import Path
+from typing import Any
+
+from agentbox.lang.ast import (
+    Directive,
+    Goal,
+    Plan,
+    Program,
+    Rule,
+    String,
+    Struct,
+    Term,
+    Trigger,
+    TriggerOp,
+    TriggerType,
+    Var,
+    atom,
+)
+from agentbox.lang.order import sorted_annots
+from agentbox.semantics.beliefs import SOURCE_SELF, BeliefBase, has_source
+from agentbox.semantics.code import code_terms
+from agentbox.semantics.compile import compile_context, compile_match
+from agentbox.semantics.state import AgentState, Cont, Event
+from agentbox.semantics.terms import free_vars, resolve
+
+__all__ = ["AgentConfig", "CompiledPlan", "LoadError", "PlanLibrary", "compile_plan", "load_agent"]
+
+
+class LoadError(Exception):
+    """A program that parses but cannot be loaded (e.g. a bad directive), with its location."""
+
+
+class CompiledPlan:
+    """A plan ready for the interpreter: its trigger split for indexing, its body as a shared
+    continuation chain, its variables and flags precomputed."""
+
+    __slots__ = (
+        "all_unifs",
+        "arity",
+        "atomic",
+        "body",
+        "context",
+        "functor",
+        "index",
+        "is_default",
+        "label",
+        "literal",
+        "match",
+        "name",
+        "op",
+        "plan",
+        "source",
+        "test",
+        "ttype",
+        "var_names",
+    )
+
+    def __init__(self, plan: Plan, index: int, source: str | None = None) -> None:
+        self.plan = plan
+        self.index = index
+        t = plan.trigger
+        self.op = t.op
+        self.ttype = t.type
+        self.literal = t.literal
+        lit = t.literal
+        self.functor = lit.functor if isinstance(lit, Struct) else None
+        self.arity = len(lit.args) if isinstance(lit, Struct) else None
+        self.context = plan.context
+        self.is_default = plan.context is None or plan.context == atom("true")
+        # compiled for speed: trigger matching from an empty substitution, the context's first answer
+        self.match = compile_match(lit)
+        self.test = compile_context(None if plan.context == atom("true") else plan.context)
+        self.body = Cont.of(plan.body)
+        annot_names = {a.functor for a in plan.annots if isinstance(a, Struct)}
+        self.atomic = "atomic" in annot_names
+        self.all_unifs = "all_unifs" in annot_names
+        self.label = plan.label if isinstance(plan.label, str) else None
+        self.name = self.label or f"p{index}"
+        self.source = source if source is not None else (plan.loc.file if plan.loc else None)
+        names = free_vars(lit)
+        if plan.context is not None:
+            free_vars(plan.context, None, names)
+        from agentbox.lang.ast import CodeTerm
+
+        for term in code_terms(CodeTerm(plan.body)):
+            free_vars(term, None, names)
+        self.var_names = frozenset(names)
+
+    @property
+    def location(self) -> str:
+        loc = self.plan.loc
+        return f"{loc.file}:{loc.line}" if loc else "?"
+
+    def __repr__(self) -> str:
+        return f"CompiledPlan({self.name} at {self.location})"
+
+
+_TRUE = atom("true")
+Key = tuple[TriggerOp, TriggerType, str, int]
+
+
+class PlanLibrary:
+    """The plans of an agent, in order, indexed by trigger kind, functor and arity.
+
+    Plans whose trigger literal is a variable (``-!G``) are relevant to every event of their
+    kind and are merged into each lookup in plan order.
+    """
+
+    __slots__ = ("_cache", "_hash", "_index", "_wild", "plans")
+
+    def __init__(self, plans: tuple[CompiledPlan, ...]) -> None:
+        self.plans = plans
+        index: dict[Key, list[CompiledPlan]] = {}
+        wild: dict[tuple[TriggerOp, TriggerType], list[CompiledPlan]] = {}
+        for p in plans:
+            if p.functor is None:
+                wild.setdefault((p.op, p.ttype), []).append(p)
+            else:
+                index.setdefault((p.op, p.ttype, p.functor, p.arity), []).append(p)  # type: ignore[arg-type]
+        self._index = {k: tuple(v) for k, v in index.items()}
+        self._wild = {k: tuple(v) for k, v in wild.items()}
+        self._cache: dict[Key, tuple[CompiledPlan, ...]] = {}
+        self._hash: int | None = None
+
+    @staticmethod
+    def of(plans: Iterable[Plan]) -> PlanLibrary:
+        return PlanLibrary(tuple(CompiledPlan(p, i) for i, p in enumerate(plans)))
+
+    def candidates(self, op: TriggerOp, ttype: TriggerType, literal: Term) -> tuple[CompiledPlan, ...]:
+        """The plans whose trigger could match an event (same kind, functor and arity)."""
+        if type(literal) is not Struct:
+            return self.plans_of_kind(op, ttype)
+        key = (op, ttype, literal.functor, len(literal.args))  # type: ignore[attr-defined]
+        found = self._cache.get(key)
+        if found is None:
+            specific = self._index.get(key, ())
+            wild = self._wild.get((op, ttype), ())
+            if not wild:
+                found = specific
+            elif not specific:
+                found = wild
+            else:
+                found = tuple(sorted((*specific, *wild), key=lambda p: p.index))
+            self._cache[key] = found
+        return found
+
+    def plans_of_kind(self, op: TriggerOp, ttype: TriggerType) -> tuple[CompiledPlan, ...]:
+        return tuple(p for p in self.plans if p.op is op and p.ttype is ttype)
+
+    def has_candidate(self, op: TriggerOp, ttype: TriggerType, literal: Term) -> bool:
+        return bool(self.candidates(op, ttype, literal))
+
+    def add(self, plan: Plan, at_end: bool = True) -> PlanLibrary:
+        """The library with ``plan`` added (at the end, or in front)."""
+        existing = [p.plan for p in self.plans]
+        plans = [*existing, plan] if at_end else [plan, *existing]
+        return PlanLibrary.of(plans)
+
+    def remove(self, label: str) -> PlanLibrary:
+        """The library without the plan labelled ``label`` (unchanged when there is none)."""
+        kept = [p.plan for p in self.plans if p.label != label]
+        if len(kept) == len(self.plans):
+            return self
+        return PlanLibrary.of(kept)
+
+    def by_label(self, label: str) -> CompiledPlan | None:
+        return next((p for p in self.plans if p.label == label), None)
+
+    def __eq__(self, other: object) -> bool:
+        return self is other or (
+            isinstance(other, PlanLibrary) and [p.plan for p in self.plans] == [p.plan for p in other.plans]
+        )
+
+    def __hash__(self) -> int:
+        h = self._hash
+        if h is None:
+            h = self._hash = hash(tuple(p.plan for p in self.plans))
+        return h
+
+    def __len__(self) -> int:
+        return len(self.plans)
+
+
+class AgentConfig:
+    """What does not change while an agent runs: its name, the internal actions and functions
+    it can call, and the interpreter's settings."""
+
+    __slots__ = (
+        "body_actions",
+        "functions",
+        "max_depth",
+        "name",
+        "query_actions",
+        "source",
+        "tick",
+        "warnings",
+    )
+
+    def __init__(
+        self,
+        name: str,
+        body_actions: dict[str, Any],
+        query_actions: dict[str, Any],
+        functions: dict[tuple[str, int], Callable[..., Term]],
+        source: str | None = None,
+        max_depth: int = 400,
+        tick: int = 1,
+        warnings: tuple[str, ...] = (),
+    ) -> None:
+        self.name = name
+        self.body_actions = body_actions
+        self.query_actions = query_actions
+        self.functions = functions
+        self.source = source
+        self.max_depth = max_depth
+        self.tick = tick
+        self.warnings = warnings
+
+
+def compile_plan(plan: Plan, index: int) -> CompiledPlan:
+    return CompiledPlan(plan, index)
+
+
+def _rule_function(name: str, arity: int, rule_functor: str) -> Callable[..., Term]:
+    """A function defined by a rule: ``f(A1..An)`` is the last argument of ``rule(A1..An,R)``."""
+
+    def call(args: tuple[Term, ...], q: Any) -> Term:
+        from agentbox.semantics.errors import ReasoningError
+        from agentbox.semantics.logic import solve_first
+
+        result = Var("#fn_result")
+        goal = Struct(rule_functor, (*args, result))
+        answer = solve_first(goal, {}, q)
+        if answer is None:
+            raise ReasoningError("function_failed", f"the function {name}/{arity} ({rule_functor}) has no value")
+        return resolve(result, answer, q)
+
+    return call
+
+
+def load_agent(
+    program: Program,
+    name: str | None = None,
+    *,
+    extra_beliefs: Iterable[Struct] = (),
+    extra_goals: Iterable[Struct] = (),
+    tick: int = 1,
+) -> AgentState:
+    """The initial state of an agent running ``program``."""
+    from agentbox.semantics.stdlib import registry
+
+    agent_name = name or (Path(program.source).stem if not program.source.startswith("<") else "agent")
+    functions = dict(registry.FUNCTIONS)
+    warnings: list[str] = []
+    beliefs: list[Struct] = []
+    rules: list[Rule] = []
+    goals: list[Struct] = []
+    plans: list[Plan] = []
+    for item in program.components():
+        if isinstance(item, Struct):
+            beliefs.append(item)
+        elif isinstance(item, Rule):
+            rules.append(item)
+        elif isinstance(item, Goal):
+            goals.append(item.literal)
+        elif isinstance(item, Plan):
+            plans.append(item)
+        elif isinstance(item, Directive):
+            _directive(item, functions, warnings)
+    beliefs.extend(extra_beliefs)
+    goals.extend(extra_goals)
+
+    config = AgentConfig(
+        agent_name,
+        dict(registry.BODY_ACTIONS),
+        dict(registry.QUERY_ACTIONS),
+        functions,
+        program.source,
+        tick=tick,
+        warnings=tuple(warnings),
+    )
+    library = PlanLibrary.of(plans)
+    from agentbox.semantics.logic import Query
+
+    q = Query(BeliefBase(), config.query_actions, functions)
+    bb = BeliefBase()
+    events: list[Event] = []
+    # Jason's order: the initial beliefs (facts and rules, in source order) are added in
+    # reverse, each in front, so the base ends in source order and the events come reversed.
+    clauses: list[Struct | Rule] = []
+    for item in program.components():
+        if isinstance(item, Struct | Rule):
+            clauses.append(item)
+    clauses.extend(extra_beliefs)
+    for clause in reversed(clauses):
+        if isinstance(clause, Rule):
+            head = clause.head if has_source(clause.head) else clause.head.with_annots(sorted_annots((*clause.head.annots, SOURCE_SELF)))
+            bb = bb.add_rule(Rule(head, clause.body, clause.loc), at_end=False)
+            continue
+        lit = clause if has_source(clause) else clause.with_annots(sorted_annots((*clause.annots, SOURCE_SELF)))
+        if not lit.ground:
+            bb = bb.add_rule(Rule(lit, _TRUE, lit.loc), at_end=False)
+            continue
+        lit = resolve(lit, {}, q)  # type: ignore[assignment]
+        bb, added = bb.add(lit)
+        if added is not None:
+            events.append(Event(Trigger(TriggerOp.ADD, TriggerType.BELIEF, added)))
+    for goal in goals:
+        from agentbox.semantics.rules import event_literal
+
+        lit = event_literal(goal, {}, q)
+        events.append(Event(Trigger(TriggerOp.ADD, TriggerType.ACHIEVE, lit)))
+    return AgentState(config, library, bb, tuple(events), rng=_seed(agent_name))
+
+
+def _seed(name: str) -> int:
+    """A reproducible seed for an agent's random numbers (reset with .set_random_seed)."""
+    h = 0
+    for ch in name:
+        h = (h * 31 + ord(ch)) & 0xFFFFFFFF
+    return h or 1
+
+
+def _directive(d: Directive, functions: dict[tuple[str, int], Callable[..., Term]], warnings: list[str]) -> None:
+    where = f"{d.loc.file}:{d.loc.line}" if d.loc else "?"
+    if d.name == "register_function":
+        args = d.args
+        if len(args) == 3 and isinstance(args[0], String) and isinstance(args[2], String):
+            arity_term = args[1]
+            from agentbox.lang.ast import Number
+
+            if isinstance(arity_term, Number) and isinstance(arity_term.value, int):
+                functions[(args[0].value, arity_term.value)] = _rule_function(
+                    args[0].value, arity_term.value, args[2].value
+                )
+                return
+        if len(args) == 1 and isinstance(args[0], String):
+            warnings.append(f"{where}: register_function(\"{args[0].value}\") names a Java class; ignored")
+            return
+        raise LoadError(f'{where}: register_function needs ("name", arity, "rule"), e.g. register_function("search.h",2,"h")')
+    if d.items is not None:
+        if d.name != "namespace":
+            warnings.append(f"{where}: the '{d.name}' block is read as plain plans (goal patterns are not expanded)")
+        return
+    if d.name in ("include",):
+        return
+    warnings.append(f"{where}: directive '{d.name}' is not known to agentbox; ignored")

@@ -1,0 +1,206 @@
+"""Selection functions: which event, which applicable plan, which intention.
+
+- :class:`JasonSelection`: Jason's defaults — the first event, the first applicable plan in
+  plan-library order, the first intention of the queue (round robin).
+- :class:`PrioritySelection`: the *Agent in a Box* behaviour prioritisation (paper §4.2):
+  events by behaviour category (safety > health > map > mission > navigation > movement),
+  plans preferring one with a context over a default plan.
+- :class:`AllChoices`: every choice the nondeterministic semantics allows, for the checker;
+  it wraps one of the above and widens the choices you ask for.
+
+A selection returns a list of choices; the deterministic ones return exactly one.
+
+Categories are beliefs naming triggers: ``safety(pedestrian)`` says events on ``pedestrian``
+are safety behaviour. agentbox reads them as the paper intends: only one-argument category
+beliefs count, and their argument names the event's functor (``safety(pedestrian)``) or is a
+trigger term matching the event precisely (``safety({+pedestrian(blocking)})``). The authors'
+code (savi_ros_bdi, ``SaviAgentBrain.java``) matched any belief named like a category by any
+argument equal to the functor, so that the mission mental note ``mission(navigate,[d])`` lifted
+``!navigate`` to mission level; ``PrioritySelection(functor_only=True)`` does exactly that.
+The order is the belief ``behaviour_priority([...])`` when the agent has one, else ``order``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Sequence
+from typing import TYPE_CHECKING
+
+from agentbox.lang.ast import CodeTerm, ListTerm, Struct, Trigger
+from agentbox.semantics.terms import unify
+
+if TYPE_CHECKING:
+    from agentbox.semantics.beliefs import BeliefBase
+    from agentbox.semantics.rules import Option
+    from agentbox.semantics.step import Step
+
+__all__ = [
+    "DEFAULT_PRIORITY",
+    "AllChoices",
+    "JasonSelection",
+    "PrioritySelection",
+    "Selection",
+    "category_of",
+]
+
+DEFAULT_PRIORITY: tuple[str, ...] = ("safety", "health", "map", "mission", "navigation", "movement")
+
+
+class Selection:
+    """A selection strategy (the default methods are Jason's)."""
+
+    name = "jason"
+    # how many applicable options select_option needs (see rules.appl_pl)
+    wanted = "first"
+
+    def select_event(self, step: Step) -> list[int]:
+        """Indices (into ``step.events``) of the events to try, as alternatives."""
+        return [0]
+
+    def select_option(self, step: Step, options: list[Option]) -> list[Option]:
+        """The options to adopt, as alternatives (an empty list: none is applicable)."""
+        return options[:1]
+
+    def select_intention(self, step: Step) -> list[int]:
+        """Indices (into ``step.running``) of the intentions to run, as alternatives."""
+        return [0]
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}()"
+
+
+class JasonSelection(Selection):
+    """Jason's default selection functions."""
+
+
+class PrioritySelection(Selection):
+    """The Agent in a Box prioritised event and option selection."""
+
+    name = "priority"
+    wanted = "specific"
+
+    def __init__(self, order: Sequence[str] = DEFAULT_PRIORITY, functor_only: bool = False) -> None:
+        self.order = tuple(order)
+        self.functor_only = functor_only
+
+    def select_event(self, step: Step) -> list[int]:
+        events = step.events
+        if len(events) == 1:
+            return [0]
+        bb = step.beliefs
+        for category in priority_order(bb, self.order):
+            names = self._names(bb, category)
+            if not names:
+                continue
+            for idx, e in enumerate(events):
+                if _matches(e.trigger, names, self.functor_only):
+                    return [idx]
+        return [0]
+
+    def _names(self, bb: BeliefBase, category: str) -> list[object]:
+        return category_names(bb, category, self.functor_only)
+
+    def select_option(self, step: Step, options: list[Option]) -> list[Option]:
+        """The first option whose plan has a context; failing that, the first default plan."""
+        for opt in options:
+            if not opt.plan.is_default:
+                return [opt]
+        return options[:1]
+
+    def __repr__(self) -> str:
+        return f"PrioritySelection(order={list(self.order)}, functor_only={self.functor_only})"
+
+
+def priority_order(bb: BeliefBase, default: Sequence[str]) -> Sequence[str]:
+    """The category order: the agent's ``behaviour_priority([...])`` belief, or ``default``."""
+    for item in bb.predicate("behaviour_priority", 1):
+        if type(item) is Struct and type(item.args[0]) is ListTerm:
+            names = [t.functor for t in item.args[0].items if type(t) is Struct]
+            if names:
+                return names
+    return default
+
+
+def category_names(bb: BeliefBase, category: str, functor_only: bool = False) -> list[object]:
+    """What the beliefs of one category name: functors (str) or trigger terms."""
+    out: list[object] = []
+    if functor_only:
+        for (functor, _arity, negated, _ns), entry_items in _all_of(bb, category):
+            del functor, negated
+            for item in entry_items:
+                if type(item) is Struct:
+                    out.extend(a.functor for a in item.args if type(a) is Struct and not a.args)
+        return out
+    for item in bb.predicate(category, 1):
+        if type(item) is not Struct:
+            continue
+        arg = item.args[0]
+        if type(arg) is Struct and not arg.args:
+            out.append(arg.functor)
+        elif type(arg) is CodeTerm and isinstance(arg.code, Trigger):
+            out.append(arg.code)
+    return out
+
+
+def _all_of(bb: BeliefBase, functor: str) -> Iterator[tuple[tuple[str, int, bool, object], tuple[object, ...]]]:
+    for arity in range(0, 6):
+        items = bb.predicate(functor, arity)
+        if items:
+            yield (functor, arity, False, None), items
+
+
+def _matches(t: Trigger, names: list[object], functor_only: bool) -> bool:
+    lit = t.literal
+    functor = lit.functor if type(lit) is Struct else None
+    for n in names:
+        if type(n) is str:
+            if n == functor:
+                return True
+        elif isinstance(n, Trigger):
+            if n.op is t.op and n.type is t.type and unify(n.literal, lit, {}) is not None:
+                return True
+    return False
+
+
+def category_of(bb: BeliefBase, t: Trigger, order: Sequence[str] = DEFAULT_PRIORITY, functor_only: bool = False) -> str | None:
+    """The behaviour category of a trigger, by the agent's category beliefs (None: none)."""
+    for category in priority_order(bb, order):
+        if _matches(t, category_names(bb, category, functor_only), functor_only):
+            return category
+    return None
+
+
+class AllChoices(Selection):
+    """Every choice where asked (``events``, ``options``, ``intentions``), the ``base``
+    selection's choice elsewhere — what the checker explores."""
+
+    def __init__(
+        self,
+        base: Selection | None = None,
+        events: bool = False,
+        options: bool = False,
+        intentions: bool = True,
+    ) -> None:
+        self.base = base if base is not None else JasonSelection()
+        self.events = events
+        self.options = options
+        self.intentions = intentions
+        self.name = f"all-choices({self.base.name})"
+        self.wanted = "all" if options else self.base.wanted
+
+    def select_event(self, step: Step) -> list[int]:
+        if self.events:
+            return list(range(len(step.events)))
+        return self.base.select_event(step)
+
+    def select_option(self, step: Step, options: list[Option]) -> list[Option]:
+        if self.options:
+            return options
+        return self.base.select_option(step, options)
+
+    def select_intention(self, step: Step) -> list[int]:
+        if self.intentions:
+            return list(range(len(step.running)))
+        return self.base.select_intention(step)
+
+    def __repr__(self) -> str:
+        return f"AllChoices({self.base!r}, events={self.events}, options={self.options}, intentions={self.intentions})"

@@ -1,0 +1,12 @@
+"""Jason's standard library of internal actions and functions, by family.
+
+Importing this package registers everything in :mod:`agentbox.semantics.stdlib.registry`.
+"""
+
+from agentbox.semantics.stdlib import registry
+from agentbox.semantics.stdlib import comm as _comm  # noqa: F401
+from agentbox.semantics.stdlib import intentions as _intentions  # noqa: F401
+from agentbox.semantics.stdlib import io as _io  # noqa: F401
+from agentbox.semantics.stdlib import plans as _plans  # noqa: F401
+
+__all__ = ["registry"]

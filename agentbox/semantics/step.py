@@ -1,0 +1,319 @@
+"""The working copy of one reasoning cycle, and the record of what the cycle did.
+
+``cycle`` (in :mod:`agentbox.semantics.cycle`) is a pure function from a state to its
+successors; inside, the rules of :mod:`agentbox.semantics.rules` update a :class:`Step` — a
+scratch copy of the state's fields plus the record being written — and the cycle turns each
+finished step into a new immutable :class:`AgentState` and a :class:`Transition`. Where the
+selection offers several choices the step is cloned, so every successor has its own.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+from agentbox.lang.ast import Struct, Term, Trigger
+from agentbox.semantics.beliefs import BeliefBase
+from agentbox.semantics.state import AgentState, Event, Intention, Message, PendingAction, Waiting
+
+if TYPE_CHECKING:
+    from agentbox.semantics.logic import Query
+    from agentbox.semantics.program import AgentConfig, CompiledPlan, PlanLibrary
+
+__all__ = ["RULE_NAMES", "Failure", "Step", "Transition", "rule_names"]
+
+# The rules a cycle can fire, in cycle order; a transition records them as a bit set.
+RULE_NAMES: tuple[str, ...] = (
+    "Wake",
+    "Perceive",
+    "ProcMsg",
+    "SelEv",
+    "Discard",
+    "Rel2",
+    "Appl2",
+    "Rel2Int",
+    "SelAppl",
+    "AddIM",
+    "AddIM(TRO)",
+    "ProcAct",
+    "SelInt",
+    "ExecInt",
+    "Fail",
+    "ClrInt",
+)
+WAKE = 1 << 0
+PERCEIVE = 1 << 1
+PROC_MSG = 1 << 2
+SEL_EV = 1 << 3
+DISCARD = 1 << 4
+REL2 = 1 << 5
+APPL2 = 1 << 6
+REL2_INT = 1 << 7
+SEL_APPL = 1 << 8
+ADD_IM = 1 << 9
+ADD_IM_TRO = 1 << 10
+PROC_ACT = 1 << 11
+SEL_INT = 1 << 12
+EXEC_INT = 1 << 13
+FAIL = 1 << 14
+CLR_INT = 1 << 15
+
+
+def rule_names(fired: int) -> tuple[str, ...]:
+    """The names of the rules in a bit set, in cycle order."""
+    return tuple(name for i, name in enumerate(RULE_NAMES) if fired >> i & 1)
+
+
+class Failure:
+    """A failure the cycle handled: Jason's error atom, its message and where it happened;
+    ``dropped`` when no ``-!g`` plan could handle it and the intention was dropped."""
+
+    __slots__ = ("dropped", "kind", "location", "message", "trigger")
+
+    def __init__(self, kind: str, message: str, location: str | None, trigger: str, dropped: bool) -> None:
+        self.kind = kind
+        self.message = message
+        self.location = location
+        self.trigger = trigger
+        self.dropped = dropped
+
+    def __repr__(self) -> str:
+        where = f" at {self.location}" if self.location else ""
+        return f"Failure({self.kind}{where}: {self.message})"
+
+
+class Transition:
+    """What one reasoning cycle did, for the runner, the traces and the property atoms."""
+
+    __slots__ = (
+        "actions",
+        "added",
+        "event",
+        "failures",
+        "fired",
+        "formula",
+        "intention",
+        "outputs",
+        "plan",
+        "removed",
+        "sent",
+        "stop",
+    )
+
+    def __init__(
+        self,
+        fired: int,
+        event: Event | None,
+        plan: CompiledPlan | None,
+        intention: int | None,
+        formula: Any,
+        actions: tuple[Struct, ...],
+        added: tuple[Struct, ...],
+        removed: tuple[Struct, ...],
+        sent: tuple[Message, ...],
+        outputs: tuple[str, ...],
+        failures: tuple[Failure, ...],
+        stop: bool,
+    ) -> None:
+        self.fired = fired
+        self.event = event
+        self.plan = plan
+        self.intention = intention
+        self.formula = formula
+        self.actions = actions
+        self.added = added
+        self.removed = removed
+        self.sent = sent
+        self.outputs = outputs
+        self.failures = failures
+        self.stop = stop
+
+    @property
+    def rules(self) -> tuple[str, ...]:
+        """The rules fired, by name, in cycle order."""
+        return rule_names(self.fired)
+
+    @property
+    def trigger(self) -> Trigger | None:
+        return self.event.trigger if self.event is not None else None
+
+    def __repr__(self) -> str:
+        return f"Transition({', '.join(self.rules)})"
+
+
+class Step:
+    """A reasoning cycle in progress: the state's fields (changed in place) and the record."""
+
+    __slots__ = (
+        "actions",
+        "added",
+        "beliefs",
+        "clock",
+        "config",
+        "event",
+        "events",
+        "failures",
+        "feedback",
+        "fired",
+        "formula",
+        "heap",
+        "intention",
+        "mailbox",
+        "msg_seq",
+        "option",
+        "outputs",
+        "pending",
+        "plans",
+        "query",
+        "removed",
+        "rng",
+        "running",
+        "selected",
+        "sent",
+        "stopped",
+        "waiting",
+    )
+
+    config: AgentConfig
+    plans: PlanLibrary
+    beliefs: BeliefBase
+    events: tuple[Event, ...]
+    running: tuple[Intention, ...]
+    pending: tuple[PendingAction, ...]
+    waiting: tuple[Waiting, ...]
+    mailbox: tuple[Message, ...]
+    feedback: tuple[tuple[int, bool, str], ...]
+    fired: int
+    actions: tuple[Struct, ...]
+    added: tuple[Struct, ...]
+    removed: tuple[Struct, ...]
+    sent: tuple[Message, ...]
+    outputs: tuple[str, ...]
+    failures: tuple[Failure, ...]
+    query: Query
+
+    @staticmethod
+    def start(state: AgentState, feedback: tuple[tuple[int, bool, str], ...] = ()) -> Step:
+        """A working copy of ``state`` for one cycle (or, with :meth:`next_cycle`, several)."""
+        from agentbox.semantics.logic import Query
+
+        s = Step()
+        s.config = state.config
+        s.plans = state.plans
+        s.beliefs = state.beliefs
+        s.events = state.events
+        s.running = state.running
+        s.pending = state.pending
+        s.waiting = state.waiting
+        s.mailbox = state.mailbox
+        s.feedback = state.feedback + tuple(feedback) if feedback else state.feedback
+        s.clock = state.clock
+        s.rng = state.rng
+        s.msg_seq = state.msg_seq
+        s.stopped = state.stopped
+        s.heap = state.heap
+        cfg = state.config
+        s.query = Query(state.beliefs, cfg.query_actions, cfg.functions, cfg.max_depth)
+        s.query.step = s
+        s.fired = 0
+        s.event = None
+        s.option = None
+        s.intention = None
+        s.selected = None
+        s.formula = None
+        s.actions = s.added = s.removed = s.sent = s.outputs = s.failures = ()
+        return s
+
+    def next_cycle(self, feedback: tuple[tuple[int, bool, str], ...] = ()) -> None:
+        """Start recording another cycle on the same working copy (runs that need only the
+        last state skip building one per cycle)."""
+        if feedback:
+            self.feedback += feedback
+        self.fired = 0
+        self.event = None
+        self.option = None
+        self.intention = None
+        self.selected = None
+        self.formula = None
+        self.actions = self.added = self.removed = self.sent = self.outputs = self.failures = ()
+
+    def clone(self) -> Step:
+        """An independent copy, for exploring another choice."""
+        c = Step()
+        for name in Step.__slots__:
+            v = getattr(self, name)
+            setattr(c, name, v)
+        from agentbox.semantics.logic import Query
+
+        c.query = Query(self.beliefs, self.config.query_actions, self.config.functions, self.config.max_depth)
+        c.query.step = c
+        return c
+
+    # ---- belief base, kept in step with the query ------------------------------------------
+
+    def set_beliefs(self, bb: BeliefBase) -> None:
+        self.beliefs = bb
+        self.query.beliefs = bb
+
+    # ---- identifiers -----------------------------------------------------------------------
+
+    def free_intention_id(self) -> int:
+        """The smallest number no live intention uses (so identifiers stay canonical)."""
+        used = {i.iid for i in self.running}
+        used.update(e.intention.iid for e in self.events if e.intention is not None)
+        used.update(p.intention.iid for p in self.pending)
+        used.update(w.intention.iid for w in self.waiting)
+        if self.selected is not None:
+            used.add(self.selected.iid)
+        n = 0
+        while n in used:
+            n += 1
+        return n
+
+    def free_action_id(self) -> int:
+        used = {p.aid for p in self.pending}
+        n = 0
+        while n in used:
+            n += 1
+        return n
+
+    # ---- finishing -------------------------------------------------------------------------
+
+    def state(self) -> AgentState:
+        return AgentState(
+            self.config,
+            self.plans,
+            self.beliefs,
+            self.events,
+            self.running,
+            self.pending,
+            self.waiting,
+            self.mailbox,
+            self.clock,
+            self.rng,
+            self.msg_seq,
+            self.stopped,
+            self.feedback,
+            self.heap,
+        )
+
+    def transition(self) -> Transition:
+        return Transition(
+            self.fired,
+            self.event,
+            self.option.plan if self.option is not None else None,
+            self.intention,
+            self.formula,
+            self.actions,
+            self.added,
+            self.removed,
+            self.sent,
+            self.outputs,
+            self.failures,
+            self.stopped,
+        )
+
+
+def describe(t: Term) -> str:
+    from agentbox.lang.printer import format_term
+
+    return format_term(t)

@@ -1,0 +1,501 @@
+"""Substitutions, unification and instantiation of terms, as Jason does them.
+
+A substitution is a ``dict`` from variable name to term, never changed once built: operations
+that bind return a new dict. Bindings are triangular (a value may contain bound variables),
+so reading goes through :func:`deref`; :func:`resolve` builds the fully instantiated term,
+evaluating arithmetic whose variables are all bound (Jason evaluates "at use time": ``Y2`` may
+be bound to ``Y1-1`` before ``Y1`` is known).
+
+Anonymous variables (``_``, ``_X``) never bind: each occurrence matches anything.
+
+Annotations unify by inclusion, asymmetrically as in Jason: ``p[a]`` unifies with
+``p[a,b]`` (every annotation of the first matches one of the second) but ``p[a,b]`` does not
+unify with ``p[a]``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterator
+from typing import Any, Protocol
+
+from agentbox.lang.ast import (
+    And,
+    ArithOp,
+    BinOp,
+    CodeTerm,
+    ListTerm,
+    Not,
+    Number,
+    Or,
+    RelExpr,
+    String,
+    Struct,
+    Term,
+    UnaryMinus,
+    Var,
+)
+from agentbox.lang.order import sorted_annots
+from agentbox.semantics.errors import ReasoningError
+
+__all__ = [
+    "EMPTY",
+    "Evaluator",
+    "Subst",
+    "arith_value",
+    "bind",
+    "deref",
+    "free_vars",
+    "is_fresh",
+    "resolve",
+    "substitute",
+    "unify",
+]
+
+Subst = dict[str, Term]
+EMPTY: Subst = {}
+
+# Fresh variables (renamed apart by the engine) are named "#<n>"; no source name starts so.
+FRESH = "#"
+
+
+def is_fresh(name: str) -> bool:
+    return name[0] == FRESH
+
+
+class Evaluator(Protocol):
+    """What :func:`resolve` needs to call functions (``math.sqrt(X)``, ``.count(b(_))``, user
+    functions registered with ``register_function``)."""
+
+    def function(self, name: str, arity: int) -> Callable[[tuple[Term, ...]], Term] | None: ...
+
+
+# ---- reading bindings -----------------------------------------------------------------------
+
+
+def deref(t: Term, s: Subst) -> Term:
+    """The term a variable stands for (itself when unbound), following chains of bindings."""
+    while type(t) is Var:
+        v = s.get(t.name)  # type: ignore[attr-defined]
+        if v is None:
+            return t
+        if t.annots or t.negated or t.ns is not None:  # type: ignore[attr-defined]
+            return _decorate(v, t, s)  # type: ignore[arg-type]
+        t = v
+    return t
+
+
+def _decorate(value: Term, var: Var, s: Subst) -> Term:
+    """``X[a]`` with ``X`` bound to ``p[b]`` stands for ``p[a,b]`` (likewise ``~X``, ``ns::X``)."""
+    value = deref(value, s)
+    if type(value) is not Struct:
+        return value
+    v: Struct = value  # type: ignore[assignment]
+    annots = v.annots
+    if var.annots:
+        annots = sorted_annots((*v.annots, *var.annots))
+    return Struct(
+        v.functor,
+        v.args,
+        annots,
+        v.negated != var.negated,
+        var.ns if var.ns is not None else v.ns,
+        v.loc,
+    )
+
+
+def bind(s: Subst, name: str, value: Term) -> Subst:
+    """``s`` extended with ``name`` bound to ``value``."""
+    out = dict(s)
+    out[name] = value
+    return out
+
+
+# ---- instantiation ----------------------------------------------------------------------------
+
+
+def resolve(t: Term, s: Subst, ev: Evaluator | None = None) -> Term:
+    """``t`` with its bound variables replaced and its ground arithmetic evaluated."""
+    if t.inert:
+        return t
+    tt = type(t)
+    if tt is Var:
+        v = s.get(t.name)  # type: ignore[attr-defined]
+        if v is None:
+            return t
+        if t.annots or t.negated or t.ns is not None:  # type: ignore[attr-defined]
+            return resolve(_decorate(v, t, s), s, ev)  # type: ignore[arg-type]
+        return resolve(v, s, ev)
+    if tt is Struct:
+        st: Struct = t  # type: ignore[assignment]
+        if st.ground:
+            args = tuple(resolve(a, s, ev) for a in st.args) if st.args else ()
+            annots = st.annots
+        else:
+            args = tuple(resolve(a, s, ev) for a in st.args)
+            annots = sorted_annots(resolve(a, s, ev) for a in st.annots) if st.annots else ()
+        ns = st.ns
+        if ns is not None and not ns.ground:
+            ns = resolve(ns, s, ev)
+        if ev is not None and "." in st.functor and not annots:
+            f = ev.function(st.functor, len(args))
+            if f is not None and all(a.ground for a in args):
+                return f(args)
+        return Struct(st.functor, args, annots, st.negated, ns, st.loc)
+    if tt is ListTerm:
+        lt: ListTerm = t  # type: ignore[assignment]
+        items = tuple(resolve(i, s, ev) for i in lt.items)
+        tail = resolve(lt.tail, s, ev) if lt.tail is not None else None
+        return ListTerm(items, tail, lt.loc)
+    if tt is BinOp:
+        b: BinOp = t  # type: ignore[assignment]
+        left = resolve(b.left, s, ev)
+        right = resolve(b.right, s, ev)
+        if _numeric(left) and _numeric(right):
+            return Number(_arith(b.op, left.value, right.value), b.loc)  # type: ignore[attr-defined]
+        return BinOp(b.op, left, right, b.loc)
+    if tt is UnaryMinus:
+        operand = resolve(t.operand, s, ev)  # type: ignore[attr-defined]
+        if type(operand) is Number:
+            return Number(-operand.value, t.loc)  # type: ignore[attr-defined]
+        return UnaryMinus(operand, t.loc)
+    if tt is RelExpr:
+        r: RelExpr = t  # type: ignore[assignment]
+        return RelExpr(r.op, resolve(r.left, s, ev), resolve(r.right, s, ev), r.loc)
+    if tt is And:
+        return And(resolve(t.left, s, ev), resolve(t.right, s, ev), t.loc)  # type: ignore[attr-defined]
+    if tt is Or:
+        return Or(resolve(t.left, s, ev), resolve(t.right, s, ev), t.loc)  # type: ignore[attr-defined]
+    if tt is Not:
+        return Not(resolve(t.operand, s, ev), t.loc)  # type: ignore[attr-defined]
+    if tt is CodeTerm:
+        from agentbox.semantics.code import resolve_code
+
+        return resolve_code(t, s, ev)  # type: ignore[arg-type]
+    return t
+
+
+def _numeric(t: Term) -> bool:
+    return type(t) is Number
+
+
+def arith_value(t: Term, s: Subst, ev: Evaluator | None = None) -> int | float:
+    """The numeric value of an arithmetic term, or a ``ReasoningError`` naming what is wrong."""
+    v = resolve(t, s, ev)
+    if type(v) is Number:
+        return v.value  # type: ignore[attr-defined,no-any-return]
+    if not v.ground:
+        from agentbox.lang.printer import format_term
+
+        raise ReasoningError(
+            "arithmetic_error", f"cannot evaluate {format_term(v)}: a variable has no value"
+        )
+    from agentbox.lang.printer import format_term
+
+    raise ReasoningError("arithmetic_error", f"{format_term(v)} is not a number")
+
+
+def _arith(op: ArithOp, x: int | float, y: int | float) -> int | float:
+    try:
+        if op is ArithOp.ADD:
+            return x + y
+        if op is ArithOp.SUB:
+            return x - y
+        if op is ArithOp.MUL:
+            return x * y
+        if op is ArithOp.DIV:
+            if y == 0:  # Java doubles: 1/0 is Infinity, 0/0 is NaN
+                return math.nan if x == 0 else math.copysign(math.inf, x) * math.copysign(1, y)
+            if type(x) is int and type(y) is int and x % y == 0:
+                return x // y
+            return x / y
+        if op is ArithOp.INTDIV:
+            a, b = int(x), int(y)
+            if b == 0:
+                raise ReasoningError("arithmetic_error", "integer division by zero (div)")
+            q = abs(a) // abs(b)
+            return q if (a >= 0) == (b >= 0) else -q
+        if op is ArithOp.MOD:
+            a, b = int(x), int(y)
+            if b == 0:
+                raise ReasoningError("arithmetic_error", "integer division by zero (mod)")
+            return int(math.fmod(a, b))
+        # POW
+        if type(x) is int and type(y) is int and y >= 0:
+            return x**y
+        return float(x) ** y
+    except OverflowError:
+        return math.inf
+    except (ValueError, ZeroDivisionError) as e:
+        raise ReasoningError("arithmetic_error", str(e)) from None
+
+
+# ---- unification ------------------------------------------------------------------------------
+
+
+def unify(a: Term, b: Term, s: Subst, ev: Evaluator | None = None) -> Subst | None:
+    """A substitution extending ``s`` under which ``a`` and ``b`` are equal, or None.
+
+    When both sides are unbound variables the first is bound to the second, so a plan's
+    variable is bound to the event's (see the renaming in :mod:`agentbox.semantics.rules`).
+    """
+    out = dict(s)
+    if _unify(a, b, out, ev):
+        return out
+    return None
+
+
+def _unify(a: Term, b: Term, s: Subst, ev: Evaluator | None) -> bool:
+    ta = type(a)
+    if ta is Var:
+        a = deref(a, s)
+        ta = type(a)
+    tb = type(b)
+    if tb is Var:
+        b = deref(b, s)
+        tb = type(b)
+    if a is b:
+        return True
+    if ta is Var:
+        va: Var = a  # type: ignore[assignment]
+        if va.name[0] == "_":
+            return True
+        if tb is Var:
+            if b.name[0] == "_" or b.name == va.name:  # type: ignore[attr-defined]
+                return True
+        elif not _occurs_ok(va.name, b, s):
+            return False
+        s[va.name] = b
+        return True
+    if tb is Var:
+        vb: Var = b  # type: ignore[assignment]
+        if vb.name[0] == "_":
+            return True
+        if not _occurs_ok(vb.name, a, s):
+            return False
+        s[vb.name] = a
+        return True
+    if ta is Struct:
+        if tb is not Struct:
+            if tb is BinOp or tb is UnaryMinus:
+                return _unify_expr(b, a, s, ev)
+            if tb is Number and "." in a.functor:  # type: ignore[attr-defined]
+                return _unify_expr(a, b, s, ev)
+            return False
+        sa: Struct = a  # type: ignore[assignment]
+        sb: Struct = b  # type: ignore[assignment]
+        if sa.functor != sb.functor or sa.negated != sb.negated:
+            return False
+        aa, ab = sa.args, sb.args
+        if len(aa) != len(ab):
+            return False
+        if sa.ns is not sb.ns and not _unify_ns(sa.ns, sb.ns, s, ev):
+            return False
+        for x, y in zip(aa, ab, strict=True):
+            if x is not y and not _unify(x, y, s, ev):
+                return False
+        if sa.annots:
+            return _subset_annots(sa.annots, sb.annots, s, ev)
+        return True
+    if ta is Number:
+        if tb is Number:
+            return a.value == b.value  # type: ignore[attr-defined,no-any-return]
+        if tb is BinOp or tb is UnaryMinus or tb is Struct:
+            return _unify_expr(b, a, s, ev)
+        return False
+    if ta is String:
+        return tb is String and a.value == b.value  # type: ignore[attr-defined,no-any-return]
+    if ta is ListTerm:
+        if tb is not ListTerm:
+            return False
+        return _unify_lists(a, b, s, ev)  # type: ignore[arg-type]
+    if ta is BinOp or ta is UnaryMinus:
+        return _unify_expr(a, b, s, ev)
+    return a == b
+
+
+def _unify_ns(x: Term | None, y: Term | None, s: Subst, ev: Evaluator | None) -> bool:
+    if x is None or y is None:
+        return x is y
+    return _unify(x, y, s, ev)
+
+
+def _occurs_ok(name: str, t: Term, s: Subst) -> bool:
+    """False when binding ``name`` to ``t`` would make a cyclic term."""
+    if t.ground:
+        return True
+    tt = type(t)
+    if tt is Var:
+        t = deref(t, s)
+        if type(t) is Var:
+            return t.name != name  # type: ignore[attr-defined,no-any-return]
+        return _occurs_ok(name, t, s)
+    if tt is Struct:
+        return all(_occurs_ok(name, x, s) for x in t.args) and all(  # type: ignore[attr-defined]
+            _occurs_ok(name, x, s)
+            for x in t.annots  # type: ignore[attr-defined]
+        )
+    if tt is ListTerm:
+        lt: ListTerm = t  # type: ignore[assignment]
+        return all(_occurs_ok(name, x, s) for x in lt.items) and (
+            lt.tail is None or _occurs_ok(name, lt.tail, s)
+        )
+    return True
+
+
+def _subset_annots(mine: tuple[Term, ...], theirs: tuple[Term, ...], s: Subst, ev: Evaluator | None) -> bool:
+    """Each of ``mine`` unifies with some of ``theirs`` (the first that does, as Jason)."""
+    for m in mine:
+        for t in theirs:
+            trial = dict(s)
+            if _unify(m, t, trial, ev):
+                s.clear()
+                s.update(trial)
+                break
+        else:
+            return False
+    return True
+
+
+def _unify_lists(a: ListTerm, b: ListTerm, s: Subst, ev: Evaluator | None) -> bool:
+    ia, ib = a.items, b.items
+    n = min(len(ia), len(ib))
+    for i in range(n):
+        x, y = ia[i], ib[i]
+        if x is not y and not _unify(x, y, s, ev):
+            return False
+    rest_a: Term = ListTerm(ia[n:], a.tail) if len(ia) > n else (a.tail if a.tail is not None else _NIL)
+    rest_b: Term = ListTerm(ib[n:], b.tail) if len(ib) > n else (b.tail if b.tail is not None else _NIL)
+    if type(rest_a) is Var or type(rest_b) is Var:
+        return _unify(rest_a, rest_b, s, ev)
+    ra = deref(rest_a, s)
+    rb = deref(rest_b, s)
+    if type(ra) is ListTerm and type(rb) is ListTerm:
+        if not ra.items and not rb.items and ra.tail is None and rb.tail is None:  # type: ignore[attr-defined]
+            return True
+        if ra is rest_a and rb is rest_b and len(ia) == len(ib):
+            return ra == rb
+        return _unify_lists(ra, rb, s, ev)  # type: ignore[arg-type]
+    return _unify(ra, rb, s, ev)
+
+
+_NIL = ListTerm(())
+
+
+def _unify_expr(expr: Term, other: Term, s: Subst, ev: Evaluator | None) -> bool:
+    """Unify an arithmetic expression: by value once its variables are bound."""
+    value = resolve(expr, s, ev)
+    if type(value) is Number:
+        other_value = resolve(other, s, ev)
+        if type(other_value) is Number:
+            return value.value == other_value.value  # type: ignore[attr-defined,no-any-return]
+        if type(other_value) is Var:
+            return _unify(other_value, value, s, ev)
+        return False
+    other_value = resolve(other, s, ev)
+    if type(other_value) is Var:
+        return _unify(other_value, value, s, ev)
+    return value == other_value
+
+
+# ---- variables --------------------------------------------------------------------------------
+
+
+def free_vars(t: Term, s: Subst | None = None, out: list[str] | None = None) -> list[str]:
+    """Names of the unbound, named (not anonymous) variables of ``t``, in order of appearance."""
+    if out is None:
+        out = []
+    if t.ground:
+        return out
+    stack: list[Any] = [t]
+    while stack:
+        x = stack.pop()
+        if x.ground:
+            continue
+        tx = type(x)
+        if tx is Var:
+            if s is not None:
+                y = deref(x, s)
+                if y is not x:
+                    stack.append(y)
+                    continue
+            name = x.name
+            if name[0] != "_" and name not in out:
+                out.append(name)
+            for a in reversed(x.annots):
+                stack.append(a)
+        elif tx is Struct:
+            stack.extend(reversed(x.annots))
+            stack.extend(reversed(x.args))
+            if x.ns is not None:
+                stack.append(x.ns)
+        elif tx is ListTerm:
+            if x.tail is not None:
+                stack.append(x.tail)
+            stack.extend(reversed(x.items))
+        elif tx is BinOp or tx is RelExpr or tx is And or tx is Or:
+            stack.append(x.right)
+            stack.append(x.left)
+        elif tx is UnaryMinus or tx is Not:
+            stack.append(x.operand)
+        elif tx is CodeTerm:
+            from agentbox.semantics.code import code_terms
+
+            stack.extend(reversed(list(code_terms(x))))
+    return out
+
+
+def substitute(t: Term, mapping: dict[str, Term]) -> Term:
+    """``t`` with the variables named in ``mapping`` replaced, all at once (unlike
+    :func:`resolve`, replacements are not themselves looked up: ``{X: Y, Y: Z}`` swaps
+    names without chaining). Nothing is evaluated."""
+    if t.ground:
+        return t
+    tt = type(t)
+    if tt is Var:
+        v: Var = t  # type: ignore[assignment]
+        new = mapping.get(v.name)
+        annots = tuple(substitute(a, mapping) for a in v.annots) if v.annots else ()
+        if new is None:
+            if not v.annots:
+                return v
+            return Var(v.name, sorted_annots(annots), v.negated, v.ns, v.loc)
+        if type(new) is Var and (v.annots or v.negated or v.ns is not None):
+            return Var(new.name, sorted_annots(annots), v.negated, v.ns, v.loc)  # type: ignore[attr-defined]
+        return new
+    if tt is Struct:
+        st: Struct = t  # type: ignore[assignment]
+        return Struct(
+            st.functor,
+            tuple(substitute(a, mapping) for a in st.args),
+            sorted_annots(substitute(a, mapping) for a in st.annots) if st.annots else (),
+            st.negated,
+            substitute(st.ns, mapping) if st.ns is not None else None,
+            st.loc,
+        )
+    if tt is ListTerm:
+        lt: ListTerm = t  # type: ignore[assignment]
+        return ListTerm(
+            tuple(substitute(i, mapping) for i in lt.items),
+            substitute(lt.tail, mapping) if lt.tail is not None else None,
+            lt.loc,
+        )
+    if tt is BinOp:
+        b: BinOp = t  # type: ignore[assignment]
+        return BinOp(b.op, substitute(b.left, mapping), substitute(b.right, mapping), b.loc)
+    if tt is UnaryMinus:
+        return UnaryMinus(substitute(t.operand, mapping), t.loc)  # type: ignore[attr-defined]
+    if tt is RelExpr:
+        r: RelExpr = t  # type: ignore[assignment]
+        return RelExpr(r.op, substitute(r.left, mapping), substitute(r.right, mapping), r.loc)
+    if tt is And:
+        return And(substitute(t.left, mapping), substitute(t.right, mapping), t.loc)  # type: ignore[attr-defined]
+    if tt is Or:
+        return Or(substitute(t.left, mapping), substitute(t.right, mapping), t.loc)  # type: ignore[attr-defined]
+    if tt is Not:
+        return Not(substitute(t.operand, mapping), t.loc)  # type: ignore[attr-defined]
+    if tt is CodeTerm:
+        from agentbox.semantics.code import substitute_code
+
+        return substitute_code(t, mapping)  # type: ignore[arg-type]
+    return t
