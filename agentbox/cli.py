@@ -62,6 +62,60 @@ def parse(file: str, as_json: bool, include_path: tuple[str, ...]) -> None:
         click.echo(print_program(program), nl=False)
 
 
+@cli.command(context_settings={"ignore_unknown_options": False})
+@click.argument("targets", nargs=-1, required=True)
+@click.option("--env", "env_spec", metavar="none|accept|SPEC", help="The environment: none (actions fail), accept (actions succeed), module:Class or file.py:Class.")
+@click.option("--scenario", help="For a model folder: the scenario to run (a name in its scenarios/ folder).")
+@click.option("--max-cycles", type=click.IntRange(min=0), help="Stop after this many rounds (one cycle per agent).")
+@click.option("--seed", type=int, help="Seed for the environment's random choices.")
+@click.option("--selection", type=click.Choice(["jason", "priority"]), help="Selection functions (default: priority when the program has behaviour category beliefs, else jason).")
+@click.option("--realtime", is_flag=True, help="Make .wait use the wall clock (default: a logical clock, so runs are reproducible).")
+@click.option("--log-actions", is_flag=True, help="Print each action executed as [agent] ACTION: term.")
+@click.option("--verbose", "-v", is_flag=True, help="Print, per cycle, the event, plan, intention and actions (on stderr).")
+@click.option("--trace", "trace_file", type=click.Path(dir_okay=False, writable=True), help="Write the run as a JSON trace.")
+@click.option("--async", "asynchronous", is_flag=True, help="Run the environment in its own thread, decoupled from the agents.")
+@click.option("--no-grid", is_flag=True, help="For a model folder: logs only, no drawing of the world.")
+@click.option("-I", "--include-path", "include_path", multiple=True, type=click.Path(file_okay=False), help="Another directory to search for included files.")
+def run(
+    targets: tuple[str, ...],
+    env_spec: str | None,
+    scenario: str | None,
+    max_cycles: int | None,
+    seed: int | None,
+    selection: str | None,
+    realtime: bool,
+    log_actions: bool,
+    verbose: bool,
+    trace_file: str | None,
+    asynchronous: bool,
+    no_grid: bool,
+    include_path: tuple[str, ...],
+) -> None:
+    """Run agents: .asl files (name=file.asl names one), a .mas2j project, or a model folder.
+
+    Each .print appears as "[agent] text", as in Jason's console. Exit status 0 when the run
+    ends normally, 1 when an agent had an error no plan handled, 2 on bad input.
+    """
+    from agentbox.runtime.commands import run_command
+
+    code = run_command(
+        list(targets),
+        env_spec=env_spec,
+        scenario=scenario,
+        max_cycles=max_cycles,
+        seed=seed,
+        selection=selection,
+        realtime=realtime,
+        log_actions=log_actions,
+        verbose=verbose,
+        trace_file=trace_file,
+        asynchronous=asynchronous,
+        grid=not no_grid,
+        include_path=list(include_path),
+    )
+    sys.exit(code)
+
+
 def main(argv: list[str] | None = None) -> Any:
     """Entry point: run the command, turning user mistakes into one-line messages."""
     try:
@@ -77,6 +131,8 @@ def main(argv: list[str] | None = None) -> Any:
     except AgentSpeakSyntaxError as e:
         click.echo(str(e), err=True)
         return sys.exit(EXIT_BAD_INPUT)
+    except SystemExit:
+        raise
     except BadInput as e:
         click.echo(f"agentbox: {e}", err=True)
         return sys.exit(EXIT_BAD_INPUT)

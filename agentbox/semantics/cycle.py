@@ -93,13 +93,22 @@ def reason(
         proc_msg(step)
     if step.waiting and (step.events or step.added or step.removed):
         wake(step)
-    out: list[Step] = []
-    for s in _deliberate(step, selection):
+    steps = _deliberate(step, selection) if step.events else [step]
+    if len(steps) == 1:
+        s = steps[0]
         if s.feedback:
             cleared = proc_act(s)
             if cleared is not None:
                 _requeue(s, cleared)
-        out.extend(sel_int(s, selection))
+        out = sel_int(s, selection) if s.running else steps
+    else:
+        out = []
+        for s in steps:
+            if s.feedback:
+                cleared = proc_act(s)
+                if cleared is not None:
+                    _requeue(s, cleared)
+            out.extend(sel_int(s, selection))
     for s in out:
         exec_int(s)
     return out
@@ -108,30 +117,59 @@ def reason(
 def _deliberate(step: Step, selection: Selection) -> list[Step]:
     """SelEv → RelPl → ApplPl → SelAppl → AddIM, selecting again after an external event
     nobody handles is discarded (Jason goes back to SelEv within the same cycle)."""
+    s = step
+    while True:  # the usual case: one choice at each point
+        s.event = None
+        events = sel_ev(s, selection)
+        if len(events) != 1:
+            return _deliberate_all(events, selection)
+        s = events[0]
+        if s.event is None:
+            return [s]
+        candidates = rel_pl(s)
+        if not candidates:
+            if no_applicable_plan(s, relevant=False):
+                continue
+            return [s]
+        chosen = sel_appl(s, selection, appl_pl(s, candidates, selection.wanted))
+        if len(chosen) == 1:
+            add_im(s)
+            return [s]
+        if not chosen:
+            if no_applicable_plan(s, relevant=True):
+                continue
+            return [s]
+        for c in chosen:
+            add_im(c)
+        return chosen
+
+
+def _deliberate_all(first: list[Step], selection: Selection) -> list[Step]:
+    """Deliberation when the selection offers several choices (the checker's)."""
     out: list[Step] = []
-    todo = [step]
+    todo = list(first)
     while todo:
         s = todo.pop()
-        s.event = None
-        for s1 in sel_ev(s, selection):
-            if s1.event is None:
-                out.append(s1)
-                continue
-            candidates = rel_pl(s1)
-            if not candidates:
-                if no_applicable_plan(s1, relevant=False):
-                    todo.append(s1)
-                else:
-                    out.append(s1)
-                continue
-            chosen = sel_appl(s1, selection, appl_pl(s1, candidates, selection.wanted))
-            if not chosen:
-                if no_applicable_plan(s1, relevant=True):
-                    todo.append(s1)
-                else:
-                    out.append(s1)
-                continue
-            for s2 in chosen:
-                add_im(s2)
-                out.append(s2)
+        if s.event is None:
+            out.append(s)
+            continue
+        candidates = rel_pl(s)
+        if not candidates:
+            if no_applicable_plan(s, relevant=False):
+                s.event = None
+                todo.extend(sel_ev(s, selection))
+            else:
+                out.append(s)
+            continue
+        chosen = sel_appl(s, selection, appl_pl(s, candidates, selection.wanted))
+        if not chosen:
+            if no_applicable_plan(s, relevant=True):
+                s.event = None
+                todo.extend(sel_ev(s, selection))
+            else:
+                out.append(s)
+            continue
+        for s2 in chosen:
+            add_im(s2)
+            out.append(s2)
     return out

@@ -1,0 +1,215 @@
+"""An agent to run: the Python API for embedding agentbox (the CLI is a thin layer on it).
+
+    agent = Agent.from_file("hello.asl")
+    while not agent.idle:
+        t = agent.step()
+        for line in t.outputs:
+            print(line)
+
+The agent keeps one working step of the reasoning engine between cycles and builds an
+immutable :class:`~agentbox.semantics.state.AgentState` only when asked (``agent.state``), so a
+long run costs one reasoning cycle per step and nothing more. Every cycle is the same pure
+``reason`` function the checker explores.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from pathlib import Path
+
+from agentbox.lang.ast import Plan, Rule, Struct, Trigger, TriggerOp, TriggerType
+from agentbox.lang.parser import parse_file, parse_literal, parse_program
+from agentbox.semantics.beliefs import SOURCE_SELF, has_source
+from agentbox.semantics.cycle import reason
+from agentbox.semantics.program import load_agent
+from agentbox.semantics.selection import JasonSelection, PrioritySelection, Selection
+from agentbox.semantics.state import AgentState, Event, Intention, Message
+from agentbox.semantics.step import Step, Transition
+
+__all__ = ["Agent", "default_selection"]
+
+_CATEGORIES = ("safety", "health", "map", "mission", "navigation", "movement")
+
+
+def default_selection(state: AgentState) -> Selection:
+    """Agent in a Box prioritised selection when the program has behaviour category beliefs
+    (``safety(pedestrian)``...), else Jason's."""
+    for category in _CATEGORIES:
+        if state.beliefs.predicate(category, 1):
+            return PrioritySelection()
+    return JasonSelection()
+
+
+class Agent:
+    """One AgentSpeak agent, run a reasoning cycle at a time."""
+
+    def __init__(self, state: AgentState, selection: Selection | None = None) -> None:
+        self._step = Step.start(state)
+        self.selection = selection if selection is not None else default_selection(state)
+        self.cycles = 0
+
+    # ---- creating ------------------------------------------------------------------------
+
+    @classmethod
+    def from_file(
+        cls,
+        path: str | Path,
+        name: str | None = None,
+        selection: Selection | None = None,
+        include_path: Sequence[str | Path] | None = None,
+        beliefs: Iterable[str] = (),
+        goals: Iterable[str] = (),
+    ) -> Agent:
+        """The agent programmed by the file ``path`` (named after the file unless ``name``)."""
+        program = parse_file(path, include_path)
+        return cls(
+            load_agent(program, name or Path(path).stem, extra_beliefs=_lits(beliefs), extra_goals=_lits(goals)),
+            selection,
+        )
+
+    @classmethod
+    def from_source(cls, text: str, name: str = "agent", selection: Selection | None = None) -> Agent:
+        """The agent programmed by ``text``."""
+        return cls(load_agent(parse_program(text, f"<{name}>"), name), selection)
+
+    # ---- running -------------------------------------------------------------------------
+
+    @property
+    def name(self) -> str:
+        return self._step.config.name
+
+    def step(
+        self,
+        percepts: Iterable[Struct] | None = None,
+        messages: Sequence[Message] = (),
+        feedback: Sequence[tuple[int, bool, str]] = (),
+    ) -> Transition:
+        """Run one reasoning cycle; what it did."""
+        return self.advance(percepts, messages, feedback).transition()
+
+    def advance(
+        self,
+        percepts: Iterable[Struct] | None = None,
+        messages: Sequence[Message] = (),
+        feedback: Sequence[tuple[int, bool, str]] = (),
+    ) -> Step:
+        """Run one reasoning cycle and return the working step, whose record fields
+        (``outputs``, ``actions``, ``failures``, ``sent``...) say what it did — for runners that
+        do not need a :class:`Transition` object every cycle."""
+        step = self._step
+        step.next_cycle(tuple(feedback) if feedback else ())
+        reason(step, self.selection, percepts, messages)
+        self.cycles += 1
+        return step
+
+    def pending_action_id(self, action: Struct) -> int:
+        """The identifier of a pending action emitted by the last step (to report its result)."""
+        for p in reversed(self._step.pending):
+            if p.action is action:
+                return p.aid
+        raise KeyError(action)
+
+    @property
+    def idle(self) -> bool:
+        """Nothing to do: no events, intentions, pending actions, messages or feedback."""
+        s = self._step
+        return not (s.events or s.running or s.pending or s.waiting or s.mailbox or s.feedback)
+
+    @property
+    def runnable(self) -> bool:
+        """Something can happen without outside help (events, running intentions, messages,
+        feedback, or a ``.wait`` with a deadline)."""
+        s = self._step
+        if s.events or s.running or s.mailbox or s.feedback:
+            return True
+        return any(w.until > 0 for w in s.waiting)
+
+    @property
+    def stopped(self) -> bool:
+        """The agent ran ``.stopMAS``."""
+        return self._step.stopped
+
+    @property
+    def state(self) -> AgentState:
+        """The agent's current state (immutable)."""
+        return self._step.state()
+
+    @state.setter
+    def state(self, state: AgentState) -> None:
+        self._step = Step.start(state)
+
+    # ---- reading ---------------------------------------------------------------------------
+
+    @property
+    def beliefs(self) -> list[Struct]:
+        return list(self._step.beliefs.beliefs())
+
+    @property
+    def rules(self) -> list[Rule]:
+        return [r for r in self._step.beliefs if isinstance(r, Rule)]
+
+    @property
+    def plans(self) -> list[Plan]:
+        return [p.plan for p in self._step.plans.plans]
+
+    @property
+    def intentions(self) -> list[Intention]:
+        return list(self.state.intentions())
+
+    @property
+    def events(self) -> list[Event]:
+        return list(self._step.events)
+
+    def believes(self, literal: str | Struct) -> bool:
+        lit = _lit(literal) if isinstance(literal, str) else literal
+        return lit in self._step.beliefs
+
+    # ---- changing --------------------------------------------------------------------------
+
+    def add_belief(self, literal: str | Struct) -> None:
+        """Believe ``literal`` (``source(self)`` unless it names a source); an event ``+b``."""
+        lit = _lit(literal) if isinstance(literal, str) else literal
+        if not has_source(lit):
+            lit = lit.with_annots((*lit.annots, SOURCE_SELF))
+        step = self._step
+        bb, added = step.beliefs.add(lit)
+        step.set_beliefs(bb)
+        if added is not None:
+            step.events += (Event(Trigger(TriggerOp.ADD, TriggerType.BELIEF, added)),)
+
+    def remove_belief(self, literal: str | Struct) -> None:
+        """Stop believing ``literal`` (from ``source(self)`` unless it names a source)."""
+        lit = _lit(literal) if isinstance(literal, str) else literal
+        if not has_source(lit):
+            lit = lit.with_annots((*lit.annots, SOURCE_SELF))
+        step = self._step
+        bb, removed = step.beliefs.remove(lit)
+        step.set_beliefs(bb)
+        if removed is not None:
+            step.events += (Event(Trigger(TriggerOp.DEL, TriggerType.BELIEF, removed)),)
+
+    def post_goal(self, goal: str | Struct) -> None:
+        """Adopt the goal ``!goal`` (a new intention once selected)."""
+        from agentbox.semantics.rules import event_literal
+
+        lit = _lit(goal) if isinstance(goal, str) else goal
+        step = self._step
+        step.events += (Event(Trigger(TriggerOp.ADD, TriggerType.ACHIEVE, event_literal(lit, {}, step.query))),)
+
+    def deliver(self, message: Message) -> None:
+        """Put a message in the agent's mailbox (it is read at the next cycle)."""
+        self._step.mailbox += (message,)
+
+    def __repr__(self) -> str:
+        return f"Agent({self.name}, {self.cycles} cycles)"
+
+
+def _lit(text: str) -> Struct:
+    lit = parse_literal(text, "<api>")
+    if not isinstance(lit, Struct):
+        raise ValueError(f"not a literal: {text!r}")
+    return lit
+
+
+def _lits(texts: Iterable[str]) -> list[Struct]:
+    return [_lit(t) for t in texts]

@@ -1,0 +1,96 @@
+"""``agentbox run``: load the target, run it, report — the CLI's logic, testable in Python."""
+
+from __future__ import annotations
+
+import sys
+from typing import TextIO
+
+from agentbox.runtime.project import ProjectError, load_project
+from agentbox.runtime.runner import RunOptions, Runner
+from agentbox.semantics.selection import JasonSelection, PrioritySelection, Selection
+
+__all__ = ["run_command"]
+
+
+def _selection(name: str | None) -> Selection | None:
+    if name is None:
+        return None
+    return PrioritySelection() if name == "priority" else JasonSelection()
+
+
+def run_command(
+    targets: list[str],
+    *,
+    env_spec: str | None = None,
+    scenario: str | None = None,
+    max_cycles: int | None = None,
+    seed: int | None = None,
+    selection: str | None = None,
+    realtime: bool = False,
+    log_actions: bool = False,
+    verbose: bool = False,
+    trace_file: str | None = None,
+    asynchronous: bool = False,
+    grid: bool = True,
+    include_path: list[str] | None = None,
+    out: TextIO | None = None,
+    err: TextIO | None = None,
+) -> int:
+    """Run and return the exit status (0 normal end, 1 an unhandled error in an agent or the
+    environment). Bad input raises an exception the CLI reports with status 2."""
+    from pathlib import Path
+
+    from agentbox.cli import BadInput
+
+    out = out or sys.stdout
+    err = err or sys.stderr
+    sel = _selection(selection)
+    if len(targets) == 1 and (Path(targets[0]) / "model.py").is_file():
+        from agentbox.models import run_model
+
+        return run_model(
+            Path(targets[0]),
+            scenario=scenario,
+            selection=sel,
+            max_cycles=max_cycles,
+            seed=seed,
+            log_actions=log_actions,
+            verbose=verbose,
+            trace_file=trace_file,
+            asynchronous=asynchronous,
+            grid=grid,
+            out=out,
+            err=err,
+        )
+    if scenario is not None:
+        raise BadInput("--scenario is for model folders")
+    try:
+        project = load_project(targets, env_spec, sel, include_path)
+    except ProjectError as e:
+        raise BadInput(str(e)) from None
+    trace: list[dict[str, object]] | None = [] if trace_file else None
+    options = RunOptions(
+        max_cycles=max_cycles,
+        seed=seed,
+        realtime=realtime,
+        log_actions=log_actions,
+        verbose=verbose,
+        asynchronous=asynchronous,
+        trace=trace,
+    )
+    runner = Runner(project.agents, project.env, options, out, err)
+    if verbose:
+        for a in project.agents:
+            err.write(f"[{a.name}] selection: {a.selection.name}\n")
+            for w in a._step.config.warnings:
+                err.write(f"[{a.name}] warning: {w}\n")
+    result = runner.run()
+    for m in result.messages:
+        err.write(f"agentbox: {m}\n")
+    if verbose:
+        err.write(f"agentbox: run ended ({result.reason}) after {result.rounds} rounds\n")
+    if trace is not None and trace_file:
+        from agentbox.runtime.trace import trace_document, write_trace
+
+        write_trace(trace_file, trace_document("run", project.description, [a.name for a in project.agents], trace))
+    return 1 if result.failed else 0

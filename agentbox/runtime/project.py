@@ -1,0 +1,121 @@
+"""What ``agentbox run`` runs: agent files, a Jason ``.mas2j`` project, or a model folder.
+
+- ``a.asl b.asl``: one agent per file, named after the file; ``name=file.asl`` names it.
+- ``project.mas2j``: the project's agents (with their counts and options) and environment.
+- a folder with ``model.py``: an environment model (see ``docs/models.md``), its agent and
+  a scenario.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from agentbox.lang.parser import parse_file
+from agentbox.runtime.agent import Agent
+from agentbox.runtime.environment import Environment, EnvironmentError, load_environment
+from agentbox.runtime.mas2j import Mas2jError, parse_mas2j
+from agentbox.semantics.program import load_agent
+from agentbox.semantics.selection import Selection
+
+__all__ = ["Project", "ProjectError", "load_project"]
+
+
+class ProjectError(Exception):
+    """A target that cannot be run: a one-line message for the user."""
+
+
+@dataclass
+class Project:
+    """Agents ready to run, and their environment."""
+
+    agents: list[Agent]
+    env: Environment
+    description: str
+
+
+def _agent(path: Path, name: str, selection: Selection | None, include: list[str], beliefs: str | None = None, goals: str | None = None) -> Agent:
+    program = parse_file(path, include)
+    extra_beliefs = _literals(beliefs, path) if beliefs else []
+    extra_goals = _literals(goals, path) if goals else []
+    return Agent(load_agent(program, name, extra_beliefs=extra_beliefs, extra_goals=extra_goals), selection)
+
+
+def _literals(text: str, where: Path) -> list:  # type: ignore[type-arg]
+    from agentbox.lang.ast import ListTerm, Struct
+    from agentbox.lang.parser import parse_term
+
+    t = parse_term(f"[{text}]", str(where))
+    assert isinstance(t, ListTerm)
+    out = []
+    for item in t.items:
+        if not isinstance(item, Struct):
+            raise ProjectError(f"{where}: the option value {text!r} is not a list of literals")
+        out.append(item)
+    return out
+
+
+def load_project(
+    targets: list[str],
+    env_spec: str | None = None,
+    selection: Selection | None = None,
+    include: list[str] | None = None,
+) -> Project:
+    """The agents and environment named by the command line's targets."""
+    include = include or []
+    if not targets:
+        raise ProjectError("nothing to run: give .asl files, a .mas2j project or a model folder")
+    if len(targets) == 1 and targets[0].endswith(".mas2j"):
+        return _from_mas2j(Path(targets[0]), env_spec, selection, include)
+    agents: list[Agent] = []
+    seen: set[str] = set()
+    for t in targets:
+        name, _, file = t.rpartition("=") if "=" in t else ("", "", t)
+        path = Path(file)
+        if path.is_dir():
+            raise ProjectError(f"{path} is a folder but not a model (no model.py): give .asl files instead")
+        if path.suffix == ".mas2j":
+            raise ProjectError("a .mas2j project is run on its own, without other targets")
+        if not path.is_file():
+            raise ProjectError(f"{path}: no such file")
+        agent_name = name or path.stem
+        if agent_name in seen:
+            raise ProjectError(f"two agents are called {agent_name}: name them with name=file.asl")
+        seen.add(agent_name)
+        agents.append(_agent(path, agent_name, selection, include))
+    env = _environment(env_spec)
+    return Project(agents, env, " ".join(targets))
+
+
+def _environment(spec: str | None, args: tuple[str, ...] = ()) -> Environment:
+    try:
+        return load_environment(spec, args)
+    except EnvironmentError as e:
+        raise ProjectError(str(e)) from None
+
+
+def _from_mas2j(path: Path, env_spec: str | None, selection: Selection | None, include: list[str]) -> Project:
+    if not path.is_file():
+        raise ProjectError(f"{path}: no such file")
+    try:
+        mas = parse_mas2j(path)
+    except Mas2jError as e:
+        raise ProjectError(str(e)) from None
+    agents: list[Agent] = []
+    for decl in mas.agents:
+        if decl.java_classes:
+            kinds = ", ".join(f"{k} {v}" for k, v in decl.java_classes)
+            raise ProjectError(f"{path}: agent {decl.name} uses Java classes ({kinds}), which agentbox cannot run")
+        source = mas.source_file(decl)
+        if not source.is_file():
+            raise ProjectError(f"{path}: the source of agent {decl.name} was not found ({source})")
+        search = [*include, *(str(mas.path.parent / sp) for sp in mas.source_paths)]
+        for name in decl.names():
+            agents.append(_agent(source, name, selection, search, decl.option("beliefs"), decl.option("goals")))
+    if env_spec is None and mas.environment is not None:
+        raise ProjectError(
+            f"{path}: the environment {mas.environment} is a Java class; give an environment with "
+            "--env (none, accept, module:Class or file.py:Class)"
+        )
+    return Project(agents, _environment(env_spec), f"MAS {mas.name}")
+

@@ -1,0 +1,346 @@
+"""Running agents with an environment: synchronously, or decoupled from it (``--async``).
+
+Synchronous (the default), one round at a time: the environment updates; then each agent in
+turn (in the order they were declared) perceives, reads the messages delivered to it, runs one
+reasoning cycle and acts — its actions are executed at once and their results reach it at its
+next cycle; messages sent in a round are delivered at the next. The run ends when every agent
+is idle and the environment has nothing more to happen, when an agent runs ``.stopMAS``, or
+after ``max_cycles`` rounds.
+
+Asynchronous: the environment runs in its own thread at its own rate and publishes, each time,
+a snapshot of every agent's percepts; agents take the latest snapshot at the start of each
+cycle (all of one snapshot, never part of one) and queue their actions back to the
+environment's thread, which executes them and returns the results — the decoupling of the
+paper's SAVI ROS BDI node.
+
+Both run the same reasoning cycle as the checker.
+"""
+
+from __future__ import annotations
+
+import sys
+import threading
+import time
+from collections import defaultdict
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any, TextIO
+
+from agentbox.lang.ast import Struct
+from agentbox.lang.printer import format_term, print_trigger
+from agentbox.runtime.agent import Agent
+from agentbox.runtime.environment import Environment, EnvironmentError, NoEnvironment
+from agentbox.semantics.state import Message
+from agentbox.semantics.step import Step, Transition
+
+__all__ = ["RunOptions", "RunResult", "Runner"]
+
+
+@dataclass
+class RunOptions:
+    """How to run: limits, output and tracing."""
+
+    max_cycles: int | None = None
+    seed: int | None = None
+    realtime: bool = False
+    log_actions: bool = False
+    verbose: bool = False
+    asynchronous: bool = False
+    period: float = 0.01  # seconds between environment updates when asynchronous
+    trace: list[dict[str, Any]] | None = None  # steps are appended here when given
+    trace_minds: bool = True
+
+
+@dataclass
+class RunResult:
+    """How a run ended."""
+
+    rounds: int
+    reason: str  # "idle", "stopMAS", "max-cycles", "waiting", "environment-error"
+    errors: int = 0  # intentions dropped on an unhandled failure
+    messages: list[str] = field(default_factory=list)
+
+    @property
+    def failed(self) -> bool:
+        return self.errors > 0 or self.reason == "environment-error"
+
+
+Observer = Callable[[Agent, Transition], None]
+
+
+class Runner:
+    """Runs a set of agents with an environment."""
+
+    def __init__(
+        self,
+        agents: Sequence[Agent],
+        env: Environment | None = None,
+        options: RunOptions | None = None,
+        out: TextIO | None = None,
+        err: TextIO | None = None,
+    ) -> None:
+        self.agents = list(agents)
+        self.env: Any = env if env is not None else NoEnvironment()
+        self.options = options or RunOptions()
+        self.out = out if out is not None else sys.stdout
+        self.err = err if err is not None else sys.stderr
+        self.by_name = {a.name: a for a in self.agents}
+        self.inbox: dict[str, list[Message]] = defaultdict(list)
+        self.feedback: dict[str, list[tuple[int, bool, str]]] = defaultdict(list)
+        self.observers: list[Observer] = []
+        self.errors = 0
+        self._start = time.monotonic()
+        self._steps = 0
+
+    # ---- environment calls (user code: every exception is reported, not raised) -------------
+
+    def _env(self, what: str, fn: Callable[..., Any], *args: Any) -> Any:
+        try:
+            return fn(*args)
+        except Exception as e:
+            shown = ", ".join(format_term(a) if isinstance(a, Struct) else str(a) for a in args)
+            raise EnvironmentError(f"the environment failed in {what}({shown}): {type(e).__name__}: {e}") from None
+
+    def _percepts(self, agent: Agent) -> list[Struct] | None:
+        env = self.env
+        if not getattr(env, "perceivable", True):
+            return None
+        got = self._env("percepts", env.percepts, agent.name)
+        percepts = list(got)
+        for p in percepts:
+            if not isinstance(p, Struct) or not p.ground:
+                raise EnvironmentError(f"the environment gave {agent.name} a percept that is not a ground literal: {p!r}")
+        return percepts
+
+    def _execute(self, agent: Agent, action: Struct) -> bool:
+        return bool(self._env("execute", self.env.execute, agent.name, action))
+
+    # ---- one agent's cycle -------------------------------------------------------------------
+
+    def _cycle(self, agent: Agent, percepts: list[Struct] | None) -> Step:
+        options = self.options
+        if options.realtime:
+            agent._step.clock = int((time.monotonic() - self._start) * 1000) - agent._step.config.tick
+        messages = self.inbox.pop(agent.name, ()) if self.inbox else ()
+        feedback = self.feedback.pop(agent.name, ()) if self.feedback else ()
+        tracing = options.trace is not None
+        before = set(agent._step.beliefs.percepts()) if tracing else None
+        step = agent.advance(percepts, messages, feedback)
+        name = agent.name
+        if step.outputs:
+            write = self.out.write
+            for line in step.outputs:
+                write(f"[{name}] {line}\n")
+        if step.actions and options.log_actions:
+            for a in step.actions:
+                self.out.write(f"[{name}] ACTION: {format_term(a)}\n")
+        if step.failures:
+            for f in step.failures:
+                if f.dropped:
+                    self.errors += 1
+                    where = f" ({f.location})" if f.location else ""
+                    self.err.write(f"[{name}] {f.message}{where}; no failure plan for {f.trigger}: intention dropped\n")
+        if step.sent:
+            for m in step.sent:
+                self._deliver(agent, m)
+        if options.verbose or self.observers or tracing:
+            self._report(agent, step.transition(), list(feedback), before)
+        self._steps += 1
+        return step
+
+    def _report(
+        self,
+        agent: Agent,
+        t: Transition,
+        feedback: list[tuple[int, bool, str]],
+        before: set[Struct] | None,
+    ) -> None:
+        if self.options.verbose:
+            self._verbose(agent, t)
+        for obs in self.observers:
+            obs(agent, t)
+        if self.options.trace is not None:
+            from agentbox.runtime.trace import step_record
+
+            state = agent.state
+            now = set(state.beliefs.percepts())
+            assert before is not None
+            self.options.trace.append(
+                step_record(
+                    self._steps,
+                    agent.name,
+                    agent.cycles,
+                    t,
+                    state,
+                    percepts_added=sorted(now - before, key=format_term),
+                    percepts_removed=sorted(before - now, key=format_term),
+                    feedback=[(str(aid), ok) for aid, ok, _ in feedback],
+                    with_mind=self.options.trace_minds,
+                )
+            )
+
+    def _verbose(self, agent: Agent, t: Transition) -> None:
+        parts = [f"cycle {agent.cycles}"]
+        if t.event is not None:
+            parts.append(f"event {print_trigger(t.event.trigger)}")
+        if t.plan is not None:
+            parts.append(f"plan {t.plan.name} ({t.plan.location})")
+        if t.intention is not None:
+            parts.append(f"intention {t.intention}")
+        if t.actions:
+            parts.append("actions " + ", ".join(format_term(a) for a in t.actions))
+        self.err.write(f"[{agent.name}] " + "; ".join(parts) + "\n")
+
+    def _deliver(self, sender: Agent, m: Message) -> None:
+        if m.receiver == "*":
+            for a in self.agents:
+                if a.name != sender.name:
+                    self.inbox[a.name].append(Message(m.sender, a.name, m.ilf, m.content, m.msg_id, m.in_reply_to))
+            return
+        if m.receiver not in self.by_name:
+            self.err.write(f"[{sender.name}] .send: there is no agent called {m.receiver}\n")
+            return
+        self.inbox[m.receiver].append(m)
+
+    # ---- synchronous -----------------------------------------------------------------------
+
+    def run(self) -> RunResult:
+        """Run to the end (synchronously, or asynchronously when the options say so)."""
+        if self.options.asynchronous:
+            return self._run_async()
+        env = self.env
+        reset = getattr(env, "reset", None)
+        try:
+            if reset is not None:
+                self._env("reset", reset, self.options.seed)
+            return self._run_sync()
+        except EnvironmentError as e:
+            return RunResult(0, "environment-error", self.errors, [str(e)])
+
+    def _run_sync(self) -> RunResult:
+        env = self.env
+        update = getattr(env, "update", None)
+        if getattr(type(env), "update", None) is Environment.update:
+            update = None  # the default does nothing
+        finished = getattr(env, "finished", None)
+        perceivable = getattr(env, "perceivable", True)
+        limit = self.options.max_cycles
+        agents = self.agents
+        rounds = 0
+        while True:
+            if limit is not None and rounds >= limit:
+                return RunResult(rounds, "max-cycles", self.errors)
+            if update is not None:
+                self._env("update", update)
+            stop = False
+            busy = False
+            for agent in agents:
+                s = agent._step
+                if not perceivable and not (
+                    s.events or s.running or s.pending or s.waiting or s.mailbox or s.feedback
+                ) and agent.name not in self.inbox and agent.name not in self.feedback:
+                    continue
+                step = self._cycle(agent, self._percepts(agent) if perceivable else None)
+                if step.actions:
+                    fb = self.feedback[agent.name]
+                    for a in step.actions:
+                        ok = self._execute(agent, a)
+                        fb.append((agent.pending_action_id(a), ok, "" if ok else "the environment failed the action"))
+                stop = stop or step.stopped
+                busy = busy or bool(s.events or s.running or s.mailbox)
+            rounds += 1
+            if stop:
+                return RunResult(rounds, "stopMAS", self.errors)
+            if busy or self.inbox or self.feedback:
+                continue
+            env_done = finished() if finished is not None else True
+            if env_done and all(a.idle for a in agents):
+                return RunResult(rounds, "idle", self.errors)
+            if env_done and not perceivable and not any(a.runnable for a in agents):
+                return RunResult(rounds, "waiting", self.errors, ["every agent is waiting (.wait, .suspend or an answer) and nothing else can happen"])
+
+    # ---- asynchronous ----------------------------------------------------------------------
+
+    def _run_async(self) -> RunResult:
+        env = self.env
+        names = [a.name for a in self.agents]
+        lock = threading.Lock()
+        actions: list[tuple[str, int, Struct]] = []
+        results: dict[str, list[tuple[int, bool, str]]] = defaultdict(list)
+        snapshot: dict[str, tuple[Struct, ...] | None] = {}
+        stop = threading.Event()
+        failure: list[str] = []
+        perceivable = getattr(env, "perceivable", True)
+
+        def publish() -> None:
+            new = {}
+            for n in names:
+                new[n] = tuple(env.percepts(n)) if perceivable else None
+            nonlocal snapshot
+            snapshot = new  # one reference: readers see all of a snapshot or none of it
+
+        def environment_thread() -> None:
+            try:
+                reset = getattr(env, "reset", None)
+                if reset is not None:
+                    reset(self.options.seed)
+                publish()
+                ready.set()
+                update = getattr(env, "update", None)
+                while not stop.is_set():
+                    with lock:
+                        todo = list(actions)
+                        actions.clear()
+                    for name, aid, action in todo:
+                        ok = bool(env.execute(name, action))
+                        with lock:
+                            results[name].append((aid, ok, "" if ok else "the environment failed the action"))
+                    if update is not None:
+                        update()
+                    publish()
+                    stop.wait(self.options.period)
+            except Exception as e:
+                failure.append(f"the environment failed: {type(e).__name__}: {e}")
+                ready.set()
+                stop.set()
+
+        ready = threading.Event()
+        thread = threading.Thread(target=environment_thread, name="environment", daemon=True)
+        thread.start()
+        ready.wait()
+        limit = self.options.max_cycles
+        rounds = 0
+        idle_since: float | None = None
+        try:
+            while not stop.is_set():
+                if limit is not None and rounds >= limit:
+                    return RunResult(rounds, "max-cycles", self.errors)
+                for agent in self.agents:
+                    with lock:
+                        fb = results.pop(agent.name, [])
+                    self.feedback[agent.name].extend(fb)
+                    snap = snapshot
+                    percepts = snap.get(agent.name)
+                    t = self._cycle(agent, list(percepts) if percepts is not None else None)
+                    if t.actions:
+                        with lock:
+                            for a in t.actions:
+                                actions.append((agent.name, agent.pending_action_id(a), a))
+                rounds += 1
+                if any(a.stopped for a in self.agents):
+                    return RunResult(rounds, "stopMAS", self.errors)
+                waiting_actions = any(a._step.pending for a in self.agents)
+                if all(a.idle for a in self.agents) and not self.inbox and not waiting_actions:
+                    finished = getattr(env, "finished", None)
+                    if finished is None or finished():
+                        return RunResult(rounds, "idle", self.errors)
+                    idle_since = idle_since or time.monotonic()
+                    time.sleep(self.options.period / 2)
+                else:
+                    idle_since = None
+                    if waiting_actions and not any(a.runnable for a in self.agents):
+                        time.sleep(self.options.period / 4)
+            return RunResult(rounds, "environment-error", self.errors, failure)
+        finally:
+            stop.set()
+            thread.join(timeout=2)
