@@ -358,25 +358,33 @@ def _subset_annots(mine: tuple[Term, ...], theirs: tuple[Term, ...], s: Subst, e
 
 
 def _unify_lists(a: ListTerm, b: ListTerm, s: Subst, ev: Evaluator | None) -> bool:
-    ia, ib = a.items, b.items
-    n = min(len(ia), len(ib))
-    for i in range(n):
-        x, y = ia[i], ib[i]
-        if x is not y and not _unify(x, y, s, ev):
-            return False
-    rest_a: Term = ListTerm(ia[n:], a.tail) if len(ia) > n else (a.tail if a.tail is not None else _NIL)
-    rest_b: Term = ListTerm(ib[n:], b.tail) if len(ib) > n else (b.tail if b.tail is not None else _NIL)
-    if type(rest_a) is Var or type(rest_b) is Var:
-        return _unify(rest_a, rest_b, s, ev)
-    ra = deref(rest_a, s)
-    rb = deref(rest_b, s)
-    if type(ra) is ListTerm and type(rb) is ListTerm:
-        if not ra.items and not rb.items and ra.tail is None and rb.tail is None:  # type: ignore[attr-defined]
-            return True
-        if ra is rest_a and rb is rest_b and len(ia) == len(ib):
-            return ra == rb
-        return _unify_lists(ra, rb, s, ev)  # type: ignore[arg-type]
-    return _unify(ra, rb, s, ev)
+    while True:
+        ia, ib = a.items, b.items
+        n = min(len(ia), len(ib))
+        for i in range(n):
+            x, y = ia[i], ib[i]
+            if x is not y and not _unify(x, y, s, ev):
+                return False
+        rest_a: Term | None
+        rest_b: Term | None
+        if len(ia) > n:  # b's items ran out first: the rest of a against b's tail
+            if b.tail is None:
+                return False
+            rest_a, rest_b = ListTerm(ia[n:], a.tail), b.tail
+        elif len(ib) > n:
+            if a.tail is None:
+                return False
+            rest_a, rest_b = a.tail, ListTerm(ib[n:], b.tail)
+        else:
+            rest_a, rest_b = a.tail, b.tail
+            if rest_a is None and rest_b is None:
+                return True
+        ra = deref(rest_a if rest_a is not None else _NIL, s)
+        rb = deref(rest_b if rest_b is not None else _NIL, s)
+        if type(ra) is ListTerm and type(rb) is ListTerm:
+            a, b = ra, rb  # type: ignore[assignment]
+            continue
+        return _unify(ra, rb, s, ev)
 
 
 _NIL = ListTerm(())
