@@ -11,14 +11,15 @@ DEB_TOOLS := spin:spin
 
 .PHONY: demo test lint typecheck unit bench system-deps clean
 
-$(STAMP): pyproject.toml
+# reinstall when the project's metadata or its set of packages changes
+$(STAMP): pyproject.toml $(wildcard agentbox/*/__init__.py checker/__init__.py checker/*/__init__.py)
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -e '.[dev]'
 	touch $(STAMP)
 
 demo: $(STAMP)
-	$(BIN)/agentbox parse examples/hello.asl
+	$(BIN)/agentbox run models/grid --scenario paper
 
 system-deps:
 	@missing=""; \

@@ -68,7 +68,7 @@ def parse(file: str, as_json: bool, include_path: tuple[str, ...]) -> None:
 @click.option("--scenario", help="For a model folder: the scenario to run (a name in its scenarios/ folder).")
 @click.option("--max-cycles", type=click.IntRange(min=0), help="Stop after this many rounds (one cycle per agent).")
 @click.option("--seed", type=int, help="Seed for the environment's random choices.")
-@click.option("--selection", type=click.Choice(["jason", "priority"]), help="Selection functions (default: priority when the program has behaviour category beliefs, else jason).")
+@click.option("--selection", type=click.Choice(["jason", "priority", "authors"]), help="Selection functions: jason (Jason's defaults), priority (Agent in a Box, by trigger), authors (Agent in a Box as the authors' code matches categories, by functor only). Default: priority when the program has behaviour category beliefs, else jason.")
 @click.option("--realtime", is_flag=True, help="Make .wait use the wall clock (default: a logical clock, so runs are reproducible).")
 @click.option("--log-actions", is_flag=True, help="Print each action executed as [agent] ACTION: term.")
 @click.option("--verbose", "-v", is_flag=True, help="Print, per cycle, the event, plan, intention and actions (on stderr).")

@@ -2,7 +2,28 @@
 
 from __future__ import annotations
 
-__all__ = ["AgentSpeakSyntaxError"]
+import os
+from pathlib import Path
+
+__all__ = ["AgentSpeakSyntaxError", "display_path"]
+
+_LIBRARY_ROOT = Path(__file__).resolve().parent.parent.parent
+
+
+def display_path(file: str) -> str:
+    """A source file's name as a user reads it: relative to the working directory when the
+    file is below it, ``agentbox/box/...`` for the framework's own files, else as given."""
+    if file.startswith("<"):
+        return file
+    path = Path(file)
+    if not path.is_absolute():
+        return file
+    for root in (Path(os.getcwd()), _LIBRARY_ROOT):
+        try:
+            return str(path.relative_to(root))
+        except ValueError:
+            continue
+    return file
 
 
 class AgentSpeakSyntaxError(Exception):
@@ -25,9 +46,10 @@ class AgentSpeakSyntaxError(Exception):
     @property
     def location(self) -> str:
         """``file:line:column``, or just ``file`` for a problem with the file as a whole."""
+        file = display_path(self.file)
         if self.line <= 0:
-            return self.file
-        return f"{self.file}:{self.line}:{self.column}"
+            return file
+        return f"{file}:{self.line}:{self.column}"
 
     def __str__(self) -> str:
         head = f"{self.location}: {self.message}"

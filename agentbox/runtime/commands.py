@@ -15,7 +15,11 @@ __all__ = ["run_command"]
 def _selection(name: str | None) -> Selection | None:
     if name is None:
         return None
-    return PrioritySelection() if name == "priority" else JasonSelection()
+    if name == "priority":
+        return PrioritySelection()
+    if name == "authors":
+        return PrioritySelection(functor_only=True)
+    return JasonSelection()
 
 
 def run_command(
@@ -46,7 +50,7 @@ def run_command(
     err = err or sys.stderr
     sel = _selection(selection)
     if len(targets) == 1 and (Path(targets[0]) / "model.py").is_file():
-        from agentbox.models import run_model
+        from agentbox.runtime.models import run_model
 
         return run_model(
             Path(targets[0]),

@@ -29,6 +29,7 @@ from agentbox.lang.ast import (
     atom,
 )
 from agentbox.lang.order import sorted_annots
+from agentbox.lang.errors import display_path
 from agentbox.semantics.beliefs import SOURCE_SELF, BeliefBase, has_source
 from agentbox.semantics.code import code_terms
 from agentbox.semantics.compile import compile_context, compile_match
@@ -101,7 +102,7 @@ class CompiledPlan:
     @property
     def location(self) -> str:
         loc = self.plan.loc
-        return f"{loc.file}:{loc.line}" if loc else "?"
+        return f"{display_path(loc.file)}:{loc.line}" if loc else "?"
 
     def __repr__(self) -> str:
         return f"CompiledPlan({self.name} at {self.location})"

@@ -81,6 +81,7 @@ class PrioritySelection(Selection):
     def __init__(self, order: Sequence[str] = DEFAULT_PRIORITY, functor_only: bool = False) -> None:
         self.order = tuple(order)
         self.functor_only = functor_only
+        self.name = "authors" if functor_only else "priority"
 
     def select_event(self, step: Step) -> list[int]:
         events = step.events

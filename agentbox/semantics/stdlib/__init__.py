@@ -3,10 +3,17 @@
 Importing this package registers everything in :mod:`agentbox.semantics.stdlib.registry`.
 """
 
-from agentbox.semantics.stdlib import registry
+from agentbox.semantics.stdlib import arith as _arith  # noqa: F401
+from agentbox.semantics.stdlib import collections as _collections  # noqa: F401
 from agentbox.semantics.stdlib import comm as _comm  # noqa: F401
 from agentbox.semantics.stdlib import intentions as _intentions  # noqa: F401
 from agentbox.semantics.stdlib import io as _io  # noqa: F401
+from agentbox.semantics.stdlib import lists as _lists  # noqa: F401
 from agentbox.semantics.stdlib import plans as _plans  # noqa: F401
+from agentbox.semantics.stdlib import queries as _queries  # noqa: F401
+from agentbox.semantics.stdlib import registry
+from agentbox.semantics.stdlib import search as _search  # noqa: F401
+from agentbox.semantics.stdlib import strings as _strings  # noqa: F401
+from agentbox.semantics.stdlib import terms as _terms  # noqa: F401
 
 __all__ = ["registry"]

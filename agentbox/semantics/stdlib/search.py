@@ -1,0 +1,80 @@
+"""Route search for the Agent in a Box navigation: ``box.a_star``.
+
+``box.a_star(Start, Goal, Solution, Cost)`` runs A* over the agent's own successor rules
+``suc(State, Next, Cost, Op)`` and heuristic ``h(State, Goal, H)``, asked through the logic
+engine, and answers as Jason's ``a_star.asl`` does: ``Solution = [op(initial, Start),
+op(Op1, S1), ..., op(Opn, Goal)]`` with the path's total ``Cost``; no answer when the goal
+cannot be reached. A state is expanded once (a closed set, as ``a_star.asl``). Among paths of
+equal estimate the one found first is kept (``a_star.asl`` breaks such ties by the order of
+its priority queue's terms, so on ties the two may pick different, equally short, routes).
+"""
+
+from __future__ import annotations
+
+import heapq
+from collections.abc import Iterator
+
+from agentbox.lang.ast import ListTerm, Number, Struct, Term, Var, atom
+from agentbox.lang.printer import format_term
+from agentbox.semantics.errors import ReasoningError
+from agentbox.semantics.logic import Query, solve, solve_first
+from agentbox.semantics.stdlib.registry import internal_action
+from agentbox.semantics.terms import Subst, resolve, unify
+
+__all__ = ["a_star"]
+
+_NEXT, _COST, _OP, _H = Var("#a_next"), Var("#a_cost"), Var("#a_op"), Var("#a_h")
+_INITIAL = atom("initial")
+
+
+def _number(t: Term, what: str) -> float:
+    if type(t) is Number:
+        return t.value  # type: ignore[attr-defined,no-any-return]
+    raise ReasoningError("ia_failed", f"box.a_star: {what} is {format_term(t)}, not a number")
+
+
+@internal_action("box.a_star")
+def a_star(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
+    """A* from ``args[0]`` to ``args[1]`` over ``suc/4`` and ``h/3`` (see the module)."""
+    if len(args) != 4:
+        raise ReasoningError("ia_failed", "box.a_star needs four arguments: Start, Goal, Solution, Cost")
+    start = resolve(args[0], s, q)
+    goal = resolve(args[1], s, q)
+    if not start.ground or not goal.ground:
+        raise ReasoningError("ia_failed", "box.a_star needs a start and a goal with values")
+
+    def heuristic(state: Term) -> float:
+        answer = solve_first(Struct("h", (state, goal, _H)), {}, q)
+        if answer is None:
+            raise ReasoningError("ia_failed", f"box.a_star: no heuristic h({format_term(state)}, {format_term(goal)}, H)")
+        return _number(resolve(_H, answer, q), "the heuristic")
+
+    counter = 0
+    # (estimate, cost so far, order found, state, path as (op, state) pairs from the start)
+    frontier: list[tuple[float, float, int, Term, tuple[tuple[Term, Term], ...]]] = [
+        (0.0, 0.0, 0, start, ((_INITIAL, start),))
+    ]
+    closed: set[Term] = set()
+    while frontier:
+        _f, g, _n, state, path = heapq.heappop(frontier)
+        if state == goal:
+            solution = ListTerm(tuple(Struct("op", pair) for pair in path))
+            cost: Term = Number(int(g) if g == int(g) else g)
+            s1 = unify(args[2], solution, s, q)
+            if s1 is not None:
+                s1 = unify(args[3], cost, s1, q)
+            if s1 is not None:
+                yield s1
+            return
+        if state in closed:
+            continue
+        closed.add(state)
+        for answer in solve(Struct("suc", (state, _NEXT, _COST, _OP)), {}, q):
+            nxt = resolve(_NEXT, answer, q)
+            if nxt in closed:
+                continue
+            step_cost = _number(resolve(_COST, answer, q), "a successor's cost")
+            op = resolve(_OP, answer, q)
+            ng = g + step_cost
+            counter += 1
+            heapq.heappush(frontier, (ng + heuristic(nxt), ng, counter, nxt, (*path, (op, nxt))))
