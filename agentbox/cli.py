@@ -14,6 +14,7 @@ from typing import Any, NoReturn
 
 import click
 
+from agentbox.errors import BadInput
 from agentbox.lang.errors import AgentSpeakSyntaxError
 
 EXIT_OK = 0
@@ -21,10 +22,6 @@ EXIT_PROBLEM = 1
 EXIT_BAD_INPUT = 2
 EXIT_INCOMPLETE = 3
 EXIT_INTERNAL = 70
-
-
-class BadInput(Exception):
-    """A user's mistake the CLI reports in one line with exit status 2."""
 
 
 def fail(message: str) -> NoReturn:

@@ -2,7 +2,7 @@
 //
 // When the perceived resource(State) is low and the robot is not docked, any mission is
 // dropped, the robot goes to its station, docks, waits until the resource is full, undocks
-// and resumes the mission (!resumeMission). The mental note replenishing keeps the plan from
+// and resumes the mission in an intention of its own (!!resumeMission). The mental note replenishing keeps the plan from
 // starting again while it is already replenishing. The printed listing lacks that note, lost
 // its trigger line and tests fullResource by equality; the first plan is atomic so that no
 // other intention moves the robot between the low reading and the dropping of the mission
@@ -35,7 +35,7 @@ fullResource(State) :- resource(State) & resourceMax(Max) & State >= Max.
 +!replenishResource : fullResource(_) & docked(true)
    <- station(undock);
       -replenishing;
-      !resumeMission.
+      !!resumeMission.
 
 +!replenishResource
    <- !replenishResource.

@@ -737,6 +737,20 @@ class CodeTerm(_Record, Term):
         self.code: Final = code
         self.loc = loc
 
+    def as_trigger(self) -> Trigger | None:
+        """The triggering event this term names, if it names one: ``{+!g}`` is read as a
+        trigger; ``{+b}`` and ``{-b}`` read as bodies of one belief change, which in an event
+        position (``.wait({+b})``, ``safety({+b})``) mean the events ``+b`` and ``-b``."""
+        code = self.code
+        if isinstance(code, Trigger):
+            return code
+        if isinstance(code, tuple) and len(code) == 1 and isinstance(code[0], Deed):
+            deed = code[0]
+            op = {DeedKind.ADD_BEL: TriggerOp.ADD, DeedKind.DEL_BEL: TriggerOp.DEL}.get(deed.kind)
+            if op is not None:
+                return Trigger(op, TriggerType.BELIEF, deed.term, self.loc)
+        return None
+
 
 class Goal(_Record):
     """An initial goal ``!g.``."""

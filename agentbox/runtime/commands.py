@@ -5,6 +5,7 @@ from __future__ import annotations
 import sys
 from typing import TextIO
 
+from agentbox.errors import BadInput
 from agentbox.runtime.project import ProjectError, load_project
 from agentbox.runtime.runner import RunOptions, Runner
 from agentbox.semantics.selection import JasonSelection, PrioritySelection, Selection
@@ -43,8 +44,6 @@ def run_command(
     """Run and return the exit status (0 normal end, 1 an unhandled error in an agent or the
     environment). Bad input raises an exception the CLI reports with status 2."""
     from pathlib import Path
-
-    from agentbox.cli import BadInput
 
     out = out or sys.stdout
     err = err or sys.stderr

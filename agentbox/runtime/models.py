@@ -22,6 +22,7 @@ from typing import Any, TextIO
 
 from agentbox.lang.ast import Struct
 from agentbox.lang.printer import format_term, print_trigger
+from agentbox.errors import BadInput
 from agentbox.runtime.agent import Agent
 from agentbox.runtime.environment import Environment
 from agentbox.runtime.runner import RunOptions, Runner
@@ -180,8 +181,6 @@ def run_model(
 ) -> int:
     """Run a model's agent in one of its scenarios and report how the mission went; the exit
     status is 0 when the mission completed, 1 when not."""
-    from agentbox.cli import BadInput
-
     try:
         model = load_model(folder)
         chosen = model.scenario(scenario)

@@ -25,7 +25,7 @@ from __future__ import annotations
 from collections.abc import Iterator, Sequence
 from typing import TYPE_CHECKING
 
-from agentbox.lang.ast import CodeTerm, ListTerm, Struct, Trigger
+from agentbox.lang.ast import CodeTerm, ListTerm, Rule, Struct, Trigger
 from agentbox.semantics.terms import unify
 
 if TYPE_CHECKING:
@@ -132,13 +132,17 @@ def category_names(bb: BeliefBase, category: str, functor_only: bool = False) ->
                     out.extend(a.functor for a in item.args if type(a) is Struct and not a.args)
         return out
     for item in bb.predicate(category, 1):
+        if type(item) is Rule:  # a non-ground belief (a trigger term) is kept as a fact rule
+            item = item.head
         if type(item) is not Struct:
             continue
         arg = item.args[0]
         if type(arg) is Struct and not arg.args:
             out.append(arg.functor)
-        elif type(arg) is CodeTerm and isinstance(arg.code, Trigger):
-            out.append(arg.code)
+        elif type(arg) is CodeTerm:
+            trigger = arg.as_trigger()
+            if trigger is not None:
+                out.append(trigger)
     return out
 
 

@@ -18,18 +18,30 @@ true passable edges, plus any wrong ones), the battery and the mission. The chec
 from __future__ import annotations
 
 import tomllib
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
-from collections.abc import Sequence
 
-from agentbox.lang.ast import ListTerm, Number, Struct, Term, atom
+from agentbox.lang.ast import ListTerm, Number, Struct, atom
 from agentbox.lang.printer import format_term
 from agentbox.runtime.environment import Environment
 
-DIRECTIONS: dict[str, tuple[int, int]] = {"up": (0, -1), "down": (0, 1), "left": (-1, 0), "right": (1, 0)}
+DIRECTIONS: dict[str, tuple[int, int]] = {
+    "up": (0, -1),
+    "down": (0, 1),
+    "left": (-1, 0),
+    "right": (1, 0),
+}
 HERE = Path(__file__).parent
 default_scenario = "paper"
+
+# The [check] table: how much the checking face's environment may do, at most, in a run.
+CHECK_BOUNDS = {
+    "pedestrians": "how many times a pedestrian may step next to the robot (default 0)",
+    "pedestrian_cells": "the cells where they may step in (default: any free cell)",
+    "drains": "how many times the battery may lose a unit more than the robot's actions use (default 0)",
+}
 
 
 class ScenarioError(Exception):
@@ -58,12 +70,13 @@ class Scenario:
     start: str
     destination: str
     check: dict[str, Any] = field(default_factory=dict)
+    _names: dict[tuple[int, int], str] = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "_names", {pos: name for name, pos in self.cells.items()})
 
     def at(self, x: int, y: int) -> str | None:
-        for name, pos in self.cells.items():
-            if pos == (x, y):
-                return name
-        return None
+        return self._names.get((x, y))
 
     def true_edges(self) -> frozenset[tuple[str, str]]:
         """The passable edges of the real world: neighbours that are both free of obstacles."""
@@ -142,7 +155,6 @@ def load_scenario(path: Path) -> Scenario:
         battery_charge=int(battery.get("charge", 5)),
         start=start,
         destination=destination,
-        check=data.get("check", {}),
     )
     given = data.get("map", {})
     if "edges" in given:
@@ -157,7 +169,19 @@ def load_scenario(path: Path) -> Scenario:
     for a, b in given.get("missing_edges", []):
         edges.discard((a, b))
         edges.discard((b, a))
-    return Scenario(**{**scenario.__dict__, "edges": frozenset(edges)})  # type: ignore[arg-type]
+    check = dict(data.get("check", {}))
+    unknown = set(check) - set(CHECK_BOUNDS)
+    if unknown:
+        raise ScenarioError(
+            f"{path}: [check] has no setting {sorted(unknown)[0]} (the settings are: {', '.join(CHECK_BOUNDS)})"
+        )
+    for key in ("pedestrians", "drains"):
+        if not isinstance(check.get(key, 0), int) or check.get(key, 0) < 0:
+            raise ScenarioError(f"{path}: [check] {key} must be a whole number, 0 or more")
+    cell_list(check.get("pedestrian_cells", []), "[check] pedestrian_cells")
+    fields = {k: v for k, v in scenario.__dict__.items() if k != "_names"}
+    fields.update(edges=frozenset(edges), check=check)
+    return Scenario(**fields)
 
 
 def scenarios() -> list[str]:
@@ -183,174 +207,176 @@ def goals(s: Scenario) -> list[Struct]:
     return [Struct("mission", (atom("navigate"), ListTerm((atom(s.destination),))))]
 
 
-class GridWorld(Environment):
-    """The grid world as an environment for ``agentbox run`` (one robot)."""
+# ---- the world, as pure functions ------------------------------------------------------------
 
-    def __init__(self, scenario: Scenario) -> None:
-        self.scenario = scenario
-        self.reset()
 
-    def reset(self, seed: int | None = None) -> None:
-        s = self.scenario
-        self.position = s.cells[s.start]
-        self.battery = s.battery_start
-        self.docked = False
-        self.standing = set(s.pedestrians)
-        self.walking = dict.fromkeys(range(len(s.walkers)), 0)  # walker -> where in its round
-        self.collisions = 0
-        self.actions = 0
-        self.recharges = 0
-        self.lowest_battery = self.battery
-        self.log: list[str] = []
+@dataclass(frozen=True, slots=True)
+class World:
+    """The world between two rounds. The counters of what the environment may still do are the
+    checking face's bounds (always 0 when running)."""
 
-    @property
-    def pedestrians(self) -> set[str]:
-        """The cells pedestrians stand on now."""
-        walkers = self.scenario.walkers
-        return self.standing | {walkers[w][i] for w, i in self.walking.items()}
+    position: tuple[int, int]
+    battery: int
+    docked: bool
+    standing: frozenset[str]  # pedestrians standing still
+    walking: tuple[int, ...]  # each walker's place in its round; -1 once it stepped away
+    collided: bool = False  # the last action ran into something
+    pedestrians_left: int = 0
+    drains_left: int = 0
 
-    # ---- what the robot perceives -------------------------------------------------------
 
-    def _cell(self, x: int, y: int) -> str | None:
-        return self.scenario.at(x, y)
+def start(s: Scenario, pedestrians_left: int = 0, drains_left: int = 0) -> World:
+    """The world before the first round."""
+    return World(
+        s.cells[s.start],
+        s.battery_start,
+        False,
+        s.pedestrians,
+        tuple(0 for _ in s.walkers),
+        False,
+        pedestrians_left,
+        drains_left,
+    )
 
-    def percepts(self, agent: str) -> list[Struct]:
-        x, y = self.position
-        out: list[Struct] = [
-            Struct("position", (Number(x), Number(y))),
-            Struct("resource", (Number(self.battery),)),
-            Struct("docked", (atom("true" if self.docked else "false"),)),
-        ]
-        pedestrians = self.pedestrians
-        for d, (dx, dy) in DIRECTIONS.items():
-            cell = self._cell(x + dx, y + dy)
-            if cell is None or cell in self.scenario.obstacles:
-                out.append(Struct("obstacle", (atom(d),)))
-            if cell is not None:
-                out.append(Struct("map", (atom(d),)))
-                if cell in pedestrians:
-                    out.append(Struct("pedestrian", (atom(d),)))
-        return out
 
-    # ---- what the robot does ---------------------------------------------------------------
+def pedestrians_at(s: Scenario, w: World) -> frozenset[str]:
+    """The cells pedestrians stand on."""
+    if not w.walking:
+        return w.standing
+    return w.standing | {s.walkers[k][i] for k, i in enumerate(w.walking) if i >= 0}
 
-    def execute(self, agent: str, action: Struct) -> bool:
-        self.actions += 1
-        name = action.functor
-        arg = action.args[0].functor if action.args and isinstance(action.args[0], Struct) else None
-        if name == "station" and arg in ("dock", "undock"):
-            return self._station(arg == "dock")
-        if self.battery <= 0:
-            self.log.append(f"{_show(action)}: the battery is empty")
-            return False
-        self.battery = max(self.battery - self.scenario.battery_drain, 0)
-        self.lowest_battery = min(self.lowest_battery, self.battery)
-        if name == "move" and arg in DIRECTIONS:
-            if self.docked:
-                self.log.append("move while docked: refused")
-                return False
-            dx, dy = DIRECTIONS[arg]
-            x, y = self.position
-            target = self._cell(x + dx, y + dy)
-            if target is None or target in self.scenario.obstacles or target in self.pedestrians:
-                self.collisions += 1
-                what = "the edge of the grid" if target is None else "an obstacle" if target in self.scenario.obstacles else "a pedestrian"
-                self.log.append(f"collision: move({arg}) into {what}")
-                return False
-            self.position = (x + dx, y + dy)
-            return True
-        if name == "honk":
-            x, y = self.position
-            near = {self._cell(x + dx, y + dy) for dx, dy in DIRECTIONS.values()}
-            walkers = self.scenario.walkers
-            for cell in sorted(self.standing & near):
-                self.standing.discard(cell)
-                self.log.append(f"the pedestrian at {cell} steps away")
-            for w, i in list(self.walking.items()):
-                if walkers[w][i] in near:
-                    del self.walking[w]
-                    self.log.append(f"the pedestrian at {walkers[w][i]} steps away")
-            return True
-        self.log.append(f"unknown action {_show(action)}")
-        return False
 
-    def _station(self, dock: bool) -> bool:
-        here = self.scenario.at(*self.position)
-        if here != self.scenario.charger:
-            self.log.append("station: not at the charger")
-            return False
-        if dock:
-            if not self.docked:
-                self.docked = True
-                self.recharges += 1
-        else:
-            self.docked = False
-        return True
+def next_round(s: Scenario, w: World) -> World:
+    """A round passes: walkers take a step (never onto the robot), a docked battery charges."""
+    walking = w.walking
+    if walking:
+        here = s.at(*w.position)
+        steps = []
+        for k, i in enumerate(walking):
+            if i < 0:
+                steps.append(i)
+                continue
+            j = (i + 1) % len(s.walkers[k])
+            steps.append(j if s.walkers[k][j] != here else i)
+        walking = tuple(steps)
+    battery = min(w.battery + s.battery_charge, s.battery_full) if w.docked else w.battery
+    if walking == w.walking and battery == w.battery and not w.collided:
+        return w
+    return World(
+        w.position, battery, w.docked, w.standing, walking, False, w.pedestrians_left, w.drains_left
+    )
 
-    def update(self) -> None:
-        """A round passes: walkers take a step (not onto the robot), a docked battery charges."""
-        here = self.location
-        for w, i in self.walking.items():
-            round_ = self.scenario.walkers[w]
-            j = (i + 1) % len(round_)
-            if round_[j] != here:
-                self.walking[w] = j
-        if self.docked:
-            self.battery = min(self.battery + self.scenario.battery_charge, self.scenario.battery_full)
 
-    def finished(self) -> bool:
-        return True
+_PERCEPTS: dict[tuple[object, ...], tuple[Struct, ...]] = {}
 
-    def outcome(self) -> tuple[bool, str]:
-        """Whether the mission completed: the robot is at its destination."""
-        here, there = self.location, self.scenario.destination
-        if here == there:
-            return True, ""
-        why = " with an empty battery" if self.battery <= 0 else ""
-        return False, f"the robot stopped at {here}{why}, not at {there}"
 
-    def statistics(self) -> dict[str, int]:
-        return {
-            "actions": self.actions,
-            "collisions": self.collisions,
-            "recharges": self.recharges,
-            "lowest battery": self.lowest_battery,
-        }
+def sense(s: Scenario, w: World) -> tuple[Struct, ...]:
+    """What the robot perceives."""
+    pedestrians = pedestrians_at(s, w)
+    key = (id(s), w.position, w.battery, w.docked, pedestrians)
+    got = _PERCEPTS.get(key)
+    if got is not None:
+        return got
+    x, y = w.position
+    out: list[Struct] = [
+        Struct("position", (Number(x), Number(y))),
+        Struct("resource", (Number(w.battery),)),
+        Struct("docked", (atom("true" if w.docked else "false"),)),
+    ]
+    for d, (dx, dy) in DIRECTIONS.items():
+        cell = s.at(x + dx, y + dy)
+        if cell is None or cell in s.obstacles:
+            out.append(Struct("obstacle", (atom(d),)))
+        if cell is not None:
+            out.append(Struct("map", (atom(d),)))
+            if cell in pedestrians:
+                out.append(Struct("pedestrian", (atom(d),)))
+    got = _PERCEPTS[key] = tuple(out)
+    return got
 
-    # ---- reporting ---------------------------------------------------------------------------
 
-    @property
-    def location(self) -> str | None:
-        return self.scenario.at(*self.position)
+def act(s: Scenario, w: World, action: Struct) -> tuple[World, bool, str]:
+    """The robot's action: the new world, whether it succeeded, and what happened (for logs)."""
+    name = action.functor
+    arg = (
+        action.args[0].functor if len(action.args) == 1 and type(action.args[0]) is Struct else None
+    )
+    if name == "station" and arg in ("dock", "undock"):
+        if s.at(*w.position) != s.charger:
+            return w, False, "station: not at the charger"
+        return _with(w, docked=arg == "dock"), True, ""
+    if w.battery <= 0:
+        return w, False, f"{format_term(action)}: the battery is empty"
+    w = _with(w, battery=max(w.battery - s.battery_drain, 0))
+    if name == "move" and arg in DIRECTIONS:
+        if w.docked:
+            return w, False, "move while docked: refused"
+        dx, dy = DIRECTIONS[arg]
+        x, y = w.position
+        target = s.at(x + dx, y + dy)
+        if target is None or target in s.obstacles or target in pedestrians_at(s, w):
+            what = (
+                "the edge of the grid"
+                if target is None
+                else "an obstacle"
+                if target in s.obstacles
+                else "a pedestrian"
+            )
+            return _with(w, collided=True), False, f"collision: move({arg}) into {what}"
+        return _with(w, position=(x + dx, y + dy)), True, ""
+    if name == "honk" and arg == "horn":
+        x, y = w.position
+        near = {s.at(x + dx, y + dy) for dx, dy in DIRECTIONS.values()}
+        gone = sorted(
+            (w.standing & near)
+            | {
+                s.walkers[k][i]
+                for k, i in enumerate(w.walking)
+                if i >= 0 and s.walkers[k][i] in near
+            }
+        )
+        walking = tuple(
+            -1 if i >= 0 and s.walkers[k][i] in near else i for k, i in enumerate(w.walking)
+        )
+        note = "; ".join(f"the pedestrian at {c} steps away" for c in gone)
+        return _with(w, standing=w.standing - near, walking=walking), True, note
+    return w, False, f"unknown action {format_term(action)}"
 
-    def render(self, beliefs: Sequence[Struct] | None = None) -> str:
-        """The world as text: R robot, # obstacle the robot's map knows, ? obstacle its map
-        misses (it still has an edge into it), P pedestrian, C charger, . free."""
-        s = self.scenario
-        edges = set(s.edges) if beliefs is None else _edges(beliefs)
-        lines = []
-        for y in range(s.height):
-            row = []
-            for x in range(s.width):
-                name = s.at(x, y)
-                if name is None:
-                    row.append("   ")
-                    continue
-                if (x, y) == self.position:
-                    mark = "R"
-                elif name in s.obstacles:
-                    mark = "?" if any(b == name for _, b in edges) else "#"
-                elif name in self.pedestrians:
-                    mark = "P"
-                elif name == s.charger:
-                    mark = "C"
-                else:
-                    mark = "."
-                row.append(f"{mark}{name:<2}")
-            lines.append(" ".join(row))
-        state = "docked" if self.docked else "undocked"
-        lines.append(f"battery {self.battery}/{s.battery_full} ({state}), collisions {self.collisions}")
-        return "\n".join(lines)
+
+def _with(w: World, **changes: Any) -> World:
+    fields = {f: getattr(w, f) for f in World.__slots__}
+    fields.update(changes)
+    return World(**fields)
+
+
+def render(s: Scenario, w: World, beliefs: Sequence[Struct] | None = None) -> str:
+    """The world as text: R robot, # obstacle the robot's map knows, ? obstacle its map still
+    has an edge into, P pedestrian, C charger, . free."""
+    edges = set(s.edges) if beliefs is None else _edges(beliefs)
+    pedestrians = pedestrians_at(s, w)
+    lines = []
+    for y in range(s.height):
+        row = []
+        for x in range(s.width):
+            name = s.at(x, y)
+            if name is None:
+                row.append("   ")
+                continue
+            if (x, y) == w.position:
+                mark = "R"
+            elif name in s.obstacles:
+                mark = "?" if any(b == name for _, b in edges) else "#"
+            elif name in pedestrians:
+                mark = "P"
+            elif name == s.charger:
+                mark = "C"
+            else:
+                mark = "."
+            row.append(f"{mark}{name:<2}")
+        lines.append(" ".join(row))
+    state = "docked" if w.docked else "undocked"
+    lines.append(f"battery {w.battery}/{s.battery_full} ({state})")
+    return "\n".join(lines)
 
 
 def _edges(beliefs: Sequence[Struct]) -> set[tuple[str, str]]:
@@ -362,9 +388,169 @@ def _edges(beliefs: Sequence[Struct]) -> set[tuple[str, str]]:
     }
 
 
-def _show(t: Term) -> str:
-    return format_term(t)
+# ---- running: agentbox run --------------------------------------------------------------------
+
+
+class GridWorld(Environment):
+    """The grid world as an environment for the runners (one robot), keeping a run's counts."""
+
+    def __init__(self, scenario: Scenario) -> None:
+        self.scenario = scenario
+        self.reset()
+
+    def reset(self, seed: int | None = None) -> None:
+        self.world = start(self.scenario)
+        self.collisions = 0
+        self.actions = 0
+        self.recharges = 0
+        self.lowest_battery = self.world.battery
+        self.log: list[str] = []
+
+    def percepts(self, agent: str) -> list[Struct]:
+        return list(sense(self.scenario, self.world))
+
+    def execute(self, agent: str, action: Struct) -> bool:
+        before = self.world
+        self.world, ok, note = act(self.scenario, before, action)
+        self.actions += 1
+        self.collisions += self.world.collided
+        self.recharges += self.world.docked and not before.docked
+        self.lowest_battery = min(self.lowest_battery, self.world.battery)
+        if note:
+            self.log.append(note)
+        return ok
+
+    def update(self) -> None:
+        self.world = next_round(self.scenario, self.world)
+
+    def finished(self) -> bool:
+        return True
+
+    @property
+    def location(self) -> str | None:
+        return self.scenario.at(*self.world.position)
+
+    def outcome(self) -> tuple[bool, str]:
+        """Whether the mission completed: the robot is at its destination."""
+        here, there = self.location, self.scenario.destination
+        if here == there:
+            return True, ""
+        why = " with an empty battery" if self.world.battery <= 0 else ""
+        return False, f"the robot stopped at {here}{why}, not at {there}"
+
+    def statistics(self) -> dict[str, int]:
+        return {
+            "actions": self.actions,
+            "collisions": self.collisions,
+            "recharges": self.recharges,
+            "lowest battery": self.lowest_battery,
+        }
+
+    def render(self, beliefs: Sequence[Struct] | None = None) -> str:
+        return render(self.scenario, self.world, beliefs) + f", collisions {self.collisions}"
 
 
 def environment(scenario: Scenario) -> GridWorld:
     return GridWorld(scenario)
+
+
+# ---- checking: agentbox check -------------------------------------------------------------------
+
+
+class GridChecking:
+    """The grid world for the checker: besides what the scenario scripts, within the bounds of
+    its [check] table, at any round a pedestrian may step next to the robot (``pedestrian(C)``)
+    and the battery may lose a unit (``drain``); or nothing more happens (``quiet``)."""
+
+    def __init__(self, scenario: Scenario) -> None:
+        self.scenario = scenario
+        bounds = scenario.check
+        self.pedestrians = int(bounds.get("pedestrians", 0))
+        self.drains = int(bounds.get("drains", 0))
+        cells = bounds.get("pedestrian_cells")
+        self.pedestrian_cells = frozenset(cells) if cells else None
+
+    def initial(self) -> World:
+        return start(self.scenario, self.pedestrians, self.drains)
+
+    def outcomes(self, w: World) -> list[tuple[str, World]]:
+        s = self.scenario
+        w = next_round(s, w)
+        out = [("quiet", w)]
+        if w.pedestrians_left:
+            x, y = w.position
+            taken = pedestrians_at(s, w)
+            for dx, dy in DIRECTIONS.values():
+                cell = s.at(x + dx, y + dy)
+                if cell is None or cell in s.obstacles or cell in taken:
+                    continue
+                if self.pedestrian_cells is not None and cell not in self.pedestrian_cells:
+                    continue
+                out.append(
+                    (
+                        f"pedestrian({cell})",
+                        _with(
+                            w, standing=w.standing | {cell}, pedestrians_left=w.pedestrians_left - 1
+                        ),
+                    )
+                )
+        if w.drains_left and w.battery > 0:
+            out.append(("drain", _with(w, battery=w.battery - 1, drains_left=w.drains_left - 1)))
+        return out
+
+    def percepts(self, w: World, agent: str) -> tuple[Struct, ...]:
+        return sense(self.scenario, w)
+
+    def execute(self, w: World, agent: str, action: Struct) -> tuple[World, bool]:
+        w, ok, _note = act(self.scenario, w, action)
+        return w, ok
+
+    def proposition(self, name: str, args: tuple[str, ...]) -> Any:
+        """The model's atoms: ``at(Cell)``, ``at_destination``, ``collision`` (the last action
+        ran into something), ``docked``, ``battery_empty``, ``battery_low`` (at or below the
+        robot's low mark), ``pedestrian_near``. None for any other."""
+        s = self.scenario
+        if name == "at" and len(args) == 1:
+            if args[0] not in s.cells:
+                return None
+            pos = s.cells[args[0]]
+            return lambda w: w.position == pos
+        if args:
+            return None
+        if name == "at_destination":
+            goal = s.cells[s.destination]
+            return lambda w: w.position == goal
+        simple = {
+            "collision": lambda w: w.collided,
+            "docked": lambda w: w.docked,
+            "battery_empty": lambda w: w.battery <= 0,
+            "battery_low": lambda w: w.battery <= s.battery_low,
+            "pedestrian_near": lambda w: any(
+                s.at(w.position[0] + dx, w.position[1] + dy) in pedestrians_at(s, w)
+                for dx, dy in DIRECTIONS.values()
+            ),
+        }
+        return simple.get(name)
+
+    def propositions(self) -> list[str]:
+        return [
+            "at(Cell)",
+            "at_destination",
+            "collision",
+            "docked",
+            "battery_empty",
+            "battery_low",
+            "pedestrian_near",
+        ]
+
+    def render(self, w: World, beliefs: Sequence[Struct] | None = None) -> str:
+        return render(self.scenario, w, beliefs)
+
+    def describe(self, w: World) -> str:
+        s = self.scenario
+        peds = ",".join(sorted(pedestrians_at(s, w))) or "none"
+        return f"robot at {s.at(*w.position)}, battery {w.battery}{', docked' if w.docked else ''}, pedestrians {peds}"
+
+
+def checking_model(scenario: Scenario) -> GridChecking:
+    return GridChecking(scenario)

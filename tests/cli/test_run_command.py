@@ -356,6 +356,20 @@ def test_ask_one_with_an_anonymous_variable(tmp_path: Path) -> None:
 
 @pytest.mark.xfail(
     strict=True,
+    reason="an askOne with a timeout (fifth argument) always answers timeout: cycle.reason runs "
+    "start_cycle, which jumps the logical clock to the earliest deadline when the mailbox is "
+    "empty, before it adds the messages delivered for this cycle, so the wait expires as the "
+    "answer arrives",
+)
+def test_ask_with_a_timeout_gets_the_answer(tmp_path: Path) -> None:
+    write(tmp_path, "a.asl", "!w.\n+!w <- .send(b, askOne, v(X), A, 5000); .print(A).\n")
+    write(tmp_path, "b.asl", "v(1).\n")
+    r = agentbox("a.asl", "b.asl", cwd=tmp_path)
+    assert (r.returncode, of("a", r.stdout)) == (0, ["v(1)[source(b)]"])
+
+
+@pytest.mark.xfail(
+    strict=True,
     reason="the answer to an asynchronous askOne (no fourth argument) is dropped (messages.py: 'an "
     "answer nobody waits for'); in Jason only replies to synchronous asks (msg id prefix) are "
     "ignored, so the tell answer adds v(1)[source(alice)] with its +v event",
@@ -664,11 +678,6 @@ def test_wait_for_a_time_orders_a_giver_and_a_taker(tmp_path: Path) -> None:
     assert (r.returncode, of("g", r.stdout)) == (0, ["gave book", "taker checks", "got book"])
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason=".wait({+go}) fails with 'not a formula that can be queried': the parser reads {+go} as "
-    "a plan body (a +go deed), which stdlib .wait does not accept as an event to wait for",
-)
 def test_wait_for_an_event(tmp_path: Path) -> None:
     write(
         tmp_path,
@@ -995,6 +1004,17 @@ def test_bad_targets(tmp_path: Path, via: str) -> None:
     assert_bad_input(agentbox("folder", cwd=tmp_path, via=via), "folder")
     assert_bad_input(agentbox("a.asl", "m.mas2j", cwd=tmp_path, via=via), ".mas2j")
     assert_bad_input(agentbox("a.asl", "--scenario", "x", cwd=tmp_path, via=via), "--scenario")
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="--trace into a folder that does not exist runs the whole program, then fails writing "
+    "the file: 'internal error: FileNotFoundError', exit 70, instead of bad input (exit 2)",
+)
+def test_trace_into_a_missing_folder_is_bad_input(tmp_path: Path) -> None:
+    write(tmp_path, "hello.asl", '!start.\n+!start <- .print("hello world.").\n')
+    r = agentbox("hello.asl", "--trace", "no/such/folder/t.json", cwd=tmp_path, via="entry")
+    assert_bad_input(r, "no/such/folder")
 
 
 @pytest.mark.xfail(

@@ -224,8 +224,9 @@ def wait(call: Call) -> bool:
         call.suspend("wait", call.clock + max(ms, 0))
         return True
     until = call.clock + timeout if timeout else 0
-    if type(first) is CodeTerm and isinstance(first.code, Trigger):  # type: ignore[attr-defined]
-        call.suspend("event", until, first.code)  # type: ignore[attr-defined]
+    event = first.as_trigger() if type(first) is CodeTerm else None  # type: ignore[attr-defined]
+    if event is not None:
+        call.suspend("event", until, event)
         return True
     if solve_first(first, call.subst, call.query) is not None:
         return True
