@@ -113,6 +113,88 @@ def run(
     sys.exit(code)
 
 
+@cli.command()
+@click.argument("model", type=click.Path(file_okay=False))
+@click.option("--scenario", help="The scenario (a name in the model's scenarios/ folder, or a .toml file).")
+@click.option("--property", "-p", "properties", multiple=True, metavar="NAME", help="A property of the model's .props file (repeatable).")
+@click.option("--all", "every", is_flag=True, help="Every property of the model's .props file.")
+@click.option("--ltl", metavar="FORMULA", help="An ad-hoc formula over the property atoms and patterns.")
+@click.option("--props", "props_file", type=click.Path(dir_okay=False), help="The .props file (default: properties/MODEL.props).")
+@click.option("--fair-weak", multiple=True, metavar="LABEL", help="Assume weak fairness on transitions whose label matches (repeatable; * and ? allowed).")
+@click.option("--fair-strong", multiple=True, metavar="LABEL", help="Assume strong fairness on transitions whose label matches (repeatable).")
+@click.option("--selection", type=click.Choice(["jason", "priority", "authors"]), help="The selection under test (default: the agent's, as for run).")
+@click.option("--intentions", type=click.Choice(["selection", "any"]), default="selection", show_default=True, help="any: also explore every intention the scheduler could pick.")
+@click.option("--max-states", type=click.IntRange(min=1), help="Stop (verdict incomplete) after this many states.")
+@click.option("--time-limit", type=click.FloatRange(min=0, min_open=True), metavar="SECONDS", help="Stop (verdict incomplete) after this long, per property.")
+@click.option("--json", "as_json", is_flag=True, help="Print the results, with counterexamples, as JSON.")
+@click.option("--trace", "trace_file", type=click.Path(dir_okay=False), help="Write the counterexample as a JSON trace (one file per violated property).")
+@click.option("--html", "html_file", type=click.Path(dir_okay=False), help="Write a self-contained HTML viewer of the counterexample.")
+@click.option("--no-grid", is_flag=True, help="Do not draw the world at each step of a counterexample.")
+@click.option("--quiet", "-q", is_flag=True, help="No progress lines on stderr.")
+def check(
+    model: str,
+    scenario: str | None,
+    properties: tuple[str, ...],
+    every: bool,
+    ltl: str | None,
+    props_file: str | None,
+    fair_weak: tuple[str, ...],
+    fair_strong: tuple[str, ...],
+    selection: str | None,
+    intentions: str,
+    max_states: int | None,
+    time_limit: float | None,
+    as_json: bool,
+    trace_file: str | None,
+    html_file: str | None,
+    no_grid: bool,
+    quiet: bool,
+) -> None:
+    """Check properties of a model's agent over every behaviour its scenario allows.
+
+    Prints a table of verdicts and, for each violated property, a counterexample in AgentSpeak
+    terms. Exit status 0 when every property holds, 1 when one is violated, 2 on bad input, 3
+    when a check stopped at a limit (incomplete) and none is violated.
+    """
+    from agentbox.verify.commands import check_command
+
+    sys.exit(
+        check_command(
+            model,
+            scenario=scenario,
+            properties=list(properties),
+            every=every,
+            ltl=ltl,
+            props_file=props_file,
+            fair_weak=list(fair_weak),
+            fair_strong=list(fair_strong),
+            selection=selection,
+            intentions=intentions,
+            max_states=max_states,
+            time_limit=time_limit,
+            as_json=as_json,
+            trace_file=trace_file,
+            html_file=html_file,
+            world=not no_grid,
+            progress=not quiet,
+        )
+    )
+
+
+@cli.command()
+@click.argument("trace", type=click.Path(dir_okay=False))
+@click.option("--quiet", "-q", is_flag=True, help="Only the verdict line.")
+def replay(trace: str, quiet: bool) -> None:
+    """Replay a trace: a counterexample of check on the runtime (forcing the recorded
+    environment outcomes), or a run of a model folder in the checker.
+
+    Exit status 0 when every step does what the trace says, 1 at the first step that does not.
+    """
+    from agentbox.verify.replay import replay_command
+
+    sys.exit(replay_command(trace, quiet=quiet))
+
+
 def main(argv: list[str] | None = None) -> Any:
     """Entry point: run the command, turning user mistakes into one-line messages."""
     try:

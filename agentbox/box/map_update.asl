@@ -8,7 +8,9 @@
 //
 // The plan is atomic and re-adopts with !! (Listing 7 is neither): once selected it runs to its
 // end before any other intention takes a step, so a waypoint plan cannot move the robot into
-// the obstacle between the map update and the dropping of the old route (see docs/box.md).
+// the obstacle between the map update and the dropping of the old route. A !!resumeMission
+// still pending from an earlier interruption is an external event, which .drop_all_intentions
+// keeps (as Jason does), so it is dropped too: one resumption, not two (see docs/box.md).
 
 map(obstacle).
 
@@ -20,5 +22,6 @@ map(obstacle).
    <- -possible(Current, Next);
       if (mission(_, _) | replenishing) {
          .drop_all_intentions;
+         .drop_desire(resumeMission);
          !!resumeMission;
       }.

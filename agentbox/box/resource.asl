@@ -24,6 +24,7 @@ fullResource(State) :- resource(State) & resourceMax(Max) & State >= Max.
    <- +replenishing;
       if (mission(_, _)) {
          .drop_all_intentions;
+         .drop_desire(resumeMission);
       }
       !!replenishResource.
 

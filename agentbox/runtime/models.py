@@ -225,6 +225,8 @@ def run_model(
             scenario=getattr(chosen, "name", scenario),
             result={"complete": complete, "reason": reason, "ended": result.reason, **stats},
         )
+        doc["selection"] = agent.selection.name
+        doc["scenario_source"] = scenario if scenario is not None else doc["scenario"]
         write_trace(trace_file, doc)
     return 0 if complete and not result.failed else 1
 

@@ -209,3 +209,19 @@ class AllChoices(Selection):
 
     def __repr__(self) -> str:
         return f"AllChoices({self.base!r}, events={self.events}, options={self.options}, intentions={self.intentions})"
+
+
+SELECTIONS = ("jason", "priority", "authors")
+
+
+def selection_named(name: str | None) -> Selection | None:
+    """The selection a user names (``jason``, ``priority``, ``authors``); None for None."""
+    if name is None:
+        return None
+    if name == "priority":
+        return PrioritySelection()
+    if name == "authors":
+        return PrioritySelection(functor_only=True)
+    if name == "jason":
+        return JasonSelection()
+    raise ValueError(f"unknown selection {name!r} (choose one of {', '.join(SELECTIONS)})")

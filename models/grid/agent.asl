@@ -50,8 +50,17 @@ direction(Current, Next, Dir)
     & locationName(Next, [X + DX, Y + DY]).
 
 // ---- safety: pedestrians (Listing 12) ----------------------------------------------------
+//
+// Listing 12 honks once, on +pedestrian(_). A pedestrian that steps into the cell another has
+// just left is not a change of percept, so it makes no new event, and the robot would drive
+// into it (agentbox check finds this: docs/box.md). The plan keeps honking, still atomic, for as
+// long as a pedestrian is perceived in that direction.
 
 safety(pedestrian).
+safety(giveWay).
 
 @pedestrianAvoidance[atomic]
-+pedestrian(_) <- honk(horn).
++pedestrian(Direction) <- honk(horn); !giveWay(Direction).
+
++!giveWay(Direction) : pedestrian(Direction) <- honk(horn); !giveWay(Direction).
++!giveWay(_).
