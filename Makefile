@@ -7,7 +7,7 @@ VENV    := .venv
 BIN     := $(VENV)/bin
 STAMP   := $(VENV)/.installed-stamp
 # Debian packages the tests need: the command each provides, then the package name.
-DEB_TOOLS := spin:spin
+DEB_TOOLS := spin:spin chromium:chromium chromedriver:chromium-driver
 
 .PHONY: demo test lint typecheck unit bench system-deps clean
 

@@ -11,7 +11,9 @@ from __future__ import annotations
 
 from typing import Any
 
+from agentbox.lang.printer import format_term
 from agentbox.runtime.trace import step_record, trace_document
+from agentbox.semantics.beliefs import SOURCE_PERCEPT
 from agentbox.semantics.step import Transition
 from agentbox.verify.system import AgentSystem, State, Successor
 from checker import Trace
@@ -89,11 +91,12 @@ def explain(
 
 
 def _percept_changes(before: State, succ: Successor) -> tuple[list[Any], list[Any]]:
+    """Percepts gained and lost, as the runner's traces give them (annotated, sorted)."""
     old = {(b.functor, b.args): b for b in before.agent.beliefs.percepts()}
     new = {(p.functor, p.args): p for p in succ.percepts}
-    gained = [p for k, p in new.items() if k not in old]
-    lost = [b.with_annots(()) for k, b in old.items() if k not in new]
-    return gained, lost
+    gained = [p.with_annots((SOURCE_PERCEPT,)) for k, p in new.items() if k not in old]
+    lost = [b for k, b in old.items() if k not in new]
+    return sorted(gained, key=format_term), sorted(lost, key=format_term)
 
 
 def _category(system: AgentSystem, succ: Successor) -> str | None:
@@ -101,6 +104,10 @@ def _category(system: AgentSystem, succ: Successor) -> str | None:
     if event is None:
         return None
     return system.categories.of(event.trigger)
+
+
+def _bare(percept: str) -> str:
+    return percept.removesuffix("[source(percept)]")
 
 
 def format_steps(doc: dict[str, Any], *, world: bool = True) -> str:
@@ -119,7 +126,7 @@ def format_steps(doc: dict[str, Any], *, world: bool = True) -> str:
             head += "   <- the loop starts here"
         lines.append(head)
         if rec["percepts_added"] or rec["percepts_removed"]:
-            changes = [f"+{p}" for p in rec["percepts_added"]] + [f"-{p}" for p in rec["percepts_removed"]]
+            changes = [f"+{_bare(p)}" for p in rec["percepts_added"]] + [f"-{_bare(p)}" for p in rec["percepts_removed"]]
             lines.append("  perceives  " + ", ".join(changes))
         if rec.get("event"):
             category = f" [{rec['category']}]" if rec.get("category") else ""

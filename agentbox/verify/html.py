@@ -112,7 +112,8 @@ function show(i) {
   const dl = document.getElementById("details");
   dl.replaceChildren();
   detail(dl, "environment", i === 0 ? "initial state" : s.environment);
-  detail(dl, "perceives", s.percepts_added.map(p => "+" + p).concat(s.percepts_removed.map(p => "-" + p)));
+  const bare = p => p.replace(/\[source\(percept\)\]$/, "");
+  detail(dl, "perceives", s.percepts_added.map(p => "+" + bare(p)).concat(s.percepts_removed.map(p => "-" + bare(p))));
   detail(dl, "event", s.event ? s.event + (s.category ? " [" + s.category + "]" : "") : null);
   detail(dl, "plan", s.plan ? s.plan.label + " (" + s.plan.location + ")" : null);
   detail(dl, "intention", s.intention !== null && s.intention !== undefined && s.formula ? s.intention + ": " + s.formula : null);

@@ -245,6 +245,7 @@ class AgentSystem:
         # reasoning cycles already run: (agent, feedback, percepts) -> their results. States
         # that differ only in the world's unseen parts share them.
         self.memo: dict[tuple[object, ...], list[Any]] = {}
+        self.agents: dict[AgentState, AgentState] = {self.start.agent: self.start.agent}
 
     # ---- the TransitionSystem protocol ------------------------------------------------------
 
@@ -318,7 +319,10 @@ class AgentSystem:
         last-step summary and the intention it ran."""
         aids = tuple(_action_id(step, a) for a in step.actions)
         last = self._last(before, percepts, step) if self.record else NOTHING
-        return normalise(step.state()), step.actions, aids, last, step.intention
+        agent = normalise(step.state())
+        # one object per distinct agent state, so that comparing states is mostly `is`
+        agent = self.agents.setdefault(agent, agent)
+        return agent, step.actions, aids, last, step.intention
 
     def _last(self, before: State, percepts: Sequence[Struct], step: Step) -> LastStep:
         record = self.record
