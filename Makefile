@@ -35,11 +35,11 @@ system-deps:
 	fi
 
 lint: $(STAMP)
-	$(BIN)/ruff check agentbox checker tests benchmarks
-	$(BIN)/ruff format --check agentbox checker tests benchmarks
+	$(BIN)/ruff check agentbox checker tests benchmarks models
+	$(BIN)/ruff format --check agentbox checker tests benchmarks models
 
 typecheck: $(STAMP)
-	$(BIN)/mypy agentbox checker
+	$(BIN)/mypy agentbox checker models/grid/model.py
 
 unit: $(STAMP) system-deps
 	$(BIN)/pytest

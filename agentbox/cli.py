@@ -61,18 +61,63 @@ def parse(file: str, as_json: bool, include_path: tuple[str, ...]) -> None:
 
 @cli.command(context_settings={"ignore_unknown_options": False})
 @click.argument("targets", nargs=-1, required=True)
-@click.option("--env", "env_spec", metavar="none|accept|SPEC", help="The environment: none (actions fail), accept (actions succeed), module:Class or file.py:Class.")
-@click.option("--scenario", help="For a model folder: the scenario to run (a name in its scenarios/ folder).")
-@click.option("--max-cycles", type=click.IntRange(min=0), help="Stop after this many rounds (one cycle per agent).")
+@click.option(
+    "--env",
+    "env_spec",
+    metavar="none|accept|SPEC",
+    help="The environment: none (actions fail), accept (actions succeed), module:Class or file.py:Class.",
+)
+@click.option(
+    "--scenario", help="For a model folder: the scenario to run (a name in its scenarios/ folder)."
+)
+@click.option(
+    "--max-cycles",
+    type=click.IntRange(min=0),
+    help="Stop after this many rounds (one cycle per agent).",
+)
 @click.option("--seed", type=int, help="Seed for the environment's random choices.")
-@click.option("--selection", type=click.Choice(["jason", "priority", "authors"]), help="Selection functions: jason (Jason's defaults), priority (Agent in a Box, by trigger), authors (Agent in a Box as the authors' code matches categories, by functor only). Default: priority when the program has behaviour category beliefs, else jason.")
-@click.option("--realtime", is_flag=True, help="Make .wait use the wall clock (default: a logical clock, so runs are reproducible).")
-@click.option("--log-actions", is_flag=True, help="Print each action executed as [agent] ACTION: term.")
-@click.option("--verbose", "-v", is_flag=True, help="Print, per cycle, the event, plan, intention and actions (on stderr).")
-@click.option("--trace", "trace_file", type=click.Path(dir_okay=False, writable=True), help="Write the run as a JSON trace.")
-@click.option("--async", "asynchronous", is_flag=True, help="Run the environment in its own thread, decoupled from the agents.")
-@click.option("--no-grid", is_flag=True, help="For a model folder: logs only, no drawing of the world.")
-@click.option("-I", "--include-path", "include_path", multiple=True, type=click.Path(file_okay=False), help="Another directory to search for included files.")
+@click.option(
+    "--selection",
+    type=click.Choice(["jason", "priority", "authors"]),
+    help="Selection functions: jason (Jason's defaults), priority (Agent in a Box, by trigger), authors (Agent in a Box as the authors' code matches categories, by functor only). Default: priority when the program has behaviour category beliefs, else jason.",
+)
+@click.option(
+    "--realtime",
+    is_flag=True,
+    help="Make .wait use the wall clock (default: a logical clock, so runs are reproducible).",
+)
+@click.option(
+    "--log-actions", is_flag=True, help="Print each action executed as [agent] ACTION: term."
+)
+@click.option(
+    "--verbose",
+    "-v",
+    is_flag=True,
+    help="Print, per cycle, the event, plan, intention and actions (on stderr).",
+)
+@click.option(
+    "--trace",
+    "trace_file",
+    type=click.Path(dir_okay=False, writable=True),
+    help="Write the run as a JSON trace.",
+)
+@click.option(
+    "--async",
+    "asynchronous",
+    is_flag=True,
+    help="Run the environment in its own thread, decoupled from the agents.",
+)
+@click.option(
+    "--no-grid", is_flag=True, help="For a model folder: logs only, no drawing of the world."
+)
+@click.option(
+    "-I",
+    "--include-path",
+    "include_path",
+    multiple=True,
+    type=click.Path(file_okay=False),
+    help="Another directory to search for included files.",
+)
 def run(
     targets: tuple[str, ...],
     env_spec: str | None,
@@ -115,21 +160,80 @@ def run(
 
 @cli.command()
 @click.argument("model", type=click.Path(file_okay=False))
-@click.option("--scenario", help="The scenario (a name in the model's scenarios/ folder, or a .toml file).")
-@click.option("--property", "-p", "properties", multiple=True, metavar="NAME", help="A property of the model's .props file (repeatable).")
+@click.option(
+    "--scenario", help="The scenario (a name in the model's scenarios/ folder, or a .toml file)."
+)
+@click.option(
+    "--property",
+    "-p",
+    "properties",
+    multiple=True,
+    metavar="NAME",
+    help="A property of the model's .props file (repeatable).",
+)
 @click.option("--all", "every", is_flag=True, help="Every property of the model's .props file.")
-@click.option("--ltl", metavar="FORMULA", help="An ad-hoc formula over the property atoms and patterns.")
-@click.option("--props", "props_file", type=click.Path(dir_okay=False), help="The .props file (default: properties/MODEL.props).")
-@click.option("--fair-weak", multiple=True, metavar="LABEL", help="Assume weak fairness on transitions whose label matches (repeatable; * and ? allowed).")
-@click.option("--fair-strong", multiple=True, metavar="LABEL", help="Assume strong fairness on transitions whose label matches (repeatable).")
-@click.option("--selection", type=click.Choice(["jason", "priority", "authors"]), help="The selection under test (default: the agent's, as for run).")
-@click.option("--intentions", type=click.Choice(["selection", "any"]), default="selection", show_default=True, help="any: also explore every intention the scheduler could pick.")
-@click.option("--max-states", type=click.IntRange(min=1), help="Stop (verdict incomplete) after this many states.")
-@click.option("--time-limit", type=click.FloatRange(min=0, min_open=True), metavar="SECONDS", help="Stop (verdict incomplete) after this long, per property.")
-@click.option("--json", "as_json", is_flag=True, help="Print the results, with counterexamples, as JSON.")
-@click.option("--trace", "trace_file", type=click.Path(dir_okay=False), help="Write the counterexample as a JSON trace (one file per violated property).")
-@click.option("--html", "html_file", type=click.Path(dir_okay=False), help="Write a self-contained HTML viewer of the counterexample.")
-@click.option("--no-grid", is_flag=True, help="Do not draw the world at each step of a counterexample.")
+@click.option(
+    "--ltl", metavar="FORMULA", help="An ad-hoc formula over the property atoms and patterns."
+)
+@click.option(
+    "--props",
+    "props_file",
+    type=click.Path(dir_okay=False),
+    help="The .props file (default: properties/MODEL.props).",
+)
+@click.option(
+    "--fair-weak",
+    multiple=True,
+    metavar="LABEL",
+    help="Assume weak fairness on transitions whose label matches (repeatable; * and ? allowed).",
+)
+@click.option(
+    "--fair-strong",
+    multiple=True,
+    metavar="LABEL",
+    help="Assume strong fairness on transitions whose label matches (repeatable).",
+)
+@click.option(
+    "--selection",
+    type=click.Choice(["jason", "priority", "authors"]),
+    help="The selection under test (default: the agent's, as for run).",
+)
+@click.option(
+    "--intentions",
+    type=click.Choice(["selection", "any"]),
+    default="selection",
+    show_default=True,
+    help="any: also explore every intention the scheduler could pick.",
+)
+@click.option(
+    "--max-states",
+    type=click.IntRange(min=1),
+    help="Stop (verdict incomplete) after this many states.",
+)
+@click.option(
+    "--time-limit",
+    type=click.FloatRange(min=0, min_open=True),
+    metavar="SECONDS",
+    help="Stop (verdict incomplete) after this long, per property.",
+)
+@click.option(
+    "--json", "as_json", is_flag=True, help="Print the results, with counterexamples, as JSON."
+)
+@click.option(
+    "--trace",
+    "trace_file",
+    type=click.Path(dir_okay=False),
+    help="Write the counterexample as a JSON trace (one file per violated property).",
+)
+@click.option(
+    "--html",
+    "html_file",
+    type=click.Path(dir_okay=False),
+    help="Write a self-contained HTML viewer of the counterexample.",
+)
+@click.option(
+    "--no-grid", is_flag=True, help="Do not draw the world at each step of a counterexample."
+)
 @click.option("--quiet", "-q", is_flag=True, help="No progress lines on stderr.")
 def check(
     model: str,

@@ -33,7 +33,9 @@ def one(prop_name: str, scenario: str, bounds: str | None, intentions: str) -> d
     if bounds is not None:
         pedestrians, drains = (int(x) for x in bounds.split(","))
         chosen = replace(chosen, check={"pedestrians": pedestrians, "drains": drains})
-    prop = next(p for p in load_properties(ROOT / "properties" / "grid.props") if p.name == prop_name)
+    prop = next(
+        p for p in load_properties(ROOT / "properties" / "grid.props") if p.name == prop_name
+    )
     v = check_property(model, chosen, prop, intentions_any=intentions == "any")
     r = v.result
     return {
@@ -63,12 +65,23 @@ def main() -> None:
     names = [p.name for p in load_properties(ROOT / "properties" / "grid.props")]
     label = args.scenario + (f" with bounds {args.bounds}" if args.bounds else "")
     print(f"grid library on {label} ({args.intentions} intentions), one process per property")
-    print(f"{'property':26} {'verdict':9} {'states':>9} {'transitions':>12} {'seconds':>8} {'states/s':>9} {'peak MB':>8}")
+    print(
+        f"{'property':26} {'verdict':9} {'states':>9} {'transitions':>12} {'seconds':>8} {'states/s':>9} {'peak MB':>8}"
+    )
     total_states = 0
     total_seconds = 0.0
     wall = time.perf_counter()
     for name in names:
-        cmd = [sys.executable, __file__, "--one", name, "--scenario", args.scenario, "--intentions", args.intentions]
+        cmd = [
+            sys.executable,
+            __file__,
+            "--one",
+            name,
+            "--scenario",
+            args.scenario,
+            "--intentions",
+            args.intentions,
+        ]
         if args.bounds:
             cmd += ["--bounds", args.bounds]
         out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout

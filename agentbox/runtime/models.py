@@ -20,16 +20,16 @@ from pathlib import Path
 from types import ModuleType
 from typing import Any, TextIO
 
+from agentbox.errors import BadInput
 from agentbox.lang.ast import Struct
 from agentbox.lang.printer import format_term, print_trigger
-from agentbox.errors import BadInput
 from agentbox.runtime.agent import Agent
 from agentbox.runtime.environment import Environment
-from agentbox.runtime.runner import RunOptions, Runner
+from agentbox.runtime.runner import Runner, RunOptions
 from agentbox.semantics.selection import Selection, category_of
 from agentbox.semantics.step import Transition
 
-__all__ = ["ModelError", "Model", "load_model", "run_model"]
+__all__ = ["Model", "ModelError", "load_model", "run_model"]
 
 
 class ModelError(Exception):
@@ -53,7 +53,9 @@ class Model:
         if name is None:
             name = getattr(self.module, "default_scenario", None)
             if name is None:
-                raise ModelError(f"{self.folder}: choose a scenario with --scenario ({', '.join(self.scenario_names())})")
+                raise ModelError(
+                    f"{self.folder}: choose a scenario with --scenario ({', '.join(self.scenario_names())})"
+                )
         path = Path(name)
         if not path.suffix:
             path = self.folder / "scenarios" / f"{name}.toml"
@@ -67,7 +69,9 @@ class Model:
                 raise ModelError(str(e)) from None
             raise
 
-    def agent(self, scenario: Any, selection: Selection | None = None, name: str | None = None) -> Agent:
+    def agent(
+        self, scenario: Any, selection: Selection | None = None, name: str | None = None
+    ) -> Agent:
         """The domain agent, told what the scenario says."""
         from agentbox.lang.parser import parse_file
         from agentbox.semantics.program import load_agent

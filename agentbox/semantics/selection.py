@@ -146,7 +146,9 @@ def category_names(bb: BeliefBase, category: str, functor_only: bool = False) ->
     return out
 
 
-def _all_of(bb: BeliefBase, functor: str) -> Iterator[tuple[tuple[str, int, bool, object], tuple[object, ...]]]:
+def _all_of(
+    bb: BeliefBase, functor: str
+) -> Iterator[tuple[tuple[str, int, bool, object], tuple[object, ...]]]:
     for arity in range(0, 6):
         items = bb.predicate(functor, arity)
         if items:
@@ -160,13 +162,19 @@ def _matches(t: Trigger, names: list[object], functor_only: bool) -> bool:
         if type(n) is str:
             if n == functor:
                 return True
-        elif isinstance(n, Trigger):
-            if n.op is t.op and n.type is t.type and unify(n.literal, lit, {}) is not None:
-                return True
+        elif (
+            isinstance(n, Trigger)
+            and n.op is t.op
+            and n.type is t.type
+            and unify(n.literal, lit, {}) is not None
+        ):
+            return True
     return False
 
 
-def category_of(bb: BeliefBase, t: Trigger, order: Sequence[str] = DEFAULT_PRIORITY, functor_only: bool = False) -> str | None:
+def category_of(
+    bb: BeliefBase, t: Trigger, order: Sequence[str] = DEFAULT_PRIORITY, functor_only: bool = False
+) -> str | None:
     """The behaviour category of a trigger, by the agent's category beliefs (None: none)."""
     for category in priority_order(bb, order):
         if _matches(t, category_names(bb, category, functor_only), functor_only):

@@ -33,7 +33,10 @@ ATOMS: dict[str, tuple[str, str | None]] = {
     "did": ("did(A): the last step issued the action A", "actions"),
     "selected": ("selected(Label): the last step chose the plan labelled Label", "plan"),
     "category": ("category(C): the event handled in the last step is of category C", "category"),
-    "began": ("began(C): an event or intention of category C was there when the last step began", "began"),
+    "began": (
+        "began(C): an event or intention of category C was there when the last step began",
+        "began",
+    ),
     "acted": ("acted(C): a plan of category C issued an action in the last step", "acted"),
     "added": ("added(L): the last step added a belief unifying L", "beliefs"),
     "removed": ("removed(L): the last step removed a belief unifying L", "beliefs"),
@@ -41,7 +44,10 @@ ATOMS: dict[str, tuple[str, str | None]] = {
         "default_over_specific: the last step chose a plan without a context while one with a context applied",
         "options",
     ),
-    "dropped": ("dropped: the last step dropped an intention on a failure no plan handled", "failures"),
+    "dropped": (
+        "dropped: the last step dropped an intention on a failure no plan handled",
+        "failures",
+    ),
 }
 
 
@@ -102,9 +108,15 @@ def evaluator(system: AgentSystem, atom: str) -> Predicate:
         raise UnknownAtom(atom, f"the system was built without recording {feature}")
     arity = 0 if name in ("default_over_specific", "dropped") else 1
     if len(args) != arity:
-        raise UnknownAtom(atom, f"{ATOMS[name][0]} (it takes {arity} argument{'s' if arity != 1 else ''})")
+        raise UnknownAtom(
+            atom, f"{ATOMS[name][0]} (it takes {arity} argument{'s' if arity != 1 else ''})"
+        )
     if arity == 0:
-        return (lambda s: s.last.default_over_specific) if name == "default_over_specific" else (lambda s: s.last.dropped)
+        return (
+            (lambda s: s.last.default_over_specific)
+            if name == "default_over_specific"
+            else (lambda s: s.last.dropped)
+        )
     arg = args[0]
     if name in ("active", "category", "began", "acted", "selected"):
         word = arg.strip()
@@ -197,7 +209,11 @@ def _intends(agent: AgentState, goal: Term) -> bool:
 def _desires(agent: AgentState, goal: Term) -> bool:
     for e in agent.events:
         t = e.trigger
-        if t.type is TriggerType.ACHIEVE and t.is_addition and unify(goal, t.literal, {}) is not None:
+        if (
+            t.type is TriggerType.ACHIEVE
+            and t.is_addition
+            and unify(goal, t.literal, {}) is not None
+        ):
             return True
     return _intends(agent, goal)
 

@@ -38,7 +38,9 @@ def checking_model(model: Model, scenario: Any) -> CheckingModel:
     """The model's checking face for a scenario."""
     make = getattr(model.module, "checking_model", None)
     if make is None:
-        raise BadInput(f"{model.folder}: the model has no checking face (checking_model in model.py)")
+        raise BadInput(
+            f"{model.folder}: the model has no checking face (checking_model in model.py)"
+        )
     face: CheckingModel = make(scenario)
     return face
 

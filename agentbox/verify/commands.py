@@ -43,7 +43,9 @@ def _chosen(
     fair_weak: list[str],
     fair_strong: list[str],
 ) -> list[Property]:
-    fairness = tuple(Fairness("weak", p) for p in fair_weak) + tuple(Fairness("strong", p) for p in fair_strong)
+    fairness = tuple(Fairness("weak", p) for p in fair_weak) + tuple(
+        Fairness("strong", p) for p in fair_strong
+    )
     if ltl is not None:
         if names or every:
             raise BadInput("give --ltl, or --property/--all, not both")
@@ -57,11 +59,15 @@ def _chosen(
         return [Property("ltl", "the formula given with --ltl", ltl, fairness, "--ltl", expanded)]
     path = Path(props_file) if props_file else find_properties(model)
     if path is None:
-        raise BadInput(f"{model.folder}: no properties/{model.name}.props found; give --props FILE or --ltl FORMULA")
+        raise BadInput(
+            f"{model.folder}: no properties/{model.name}.props found; give --props FILE or --ltl FORMULA"
+        )
     library = load_properties(path)
     if every or not names:
         if not every and not names:
-            raise BadInput("choose what to check: --property NAME (repeatable), --all or --ltl FORMULA")
+            raise BadInput(
+                "choose what to check: --property NAME (repeatable), --all or --ltl FORMULA"
+            )
         chosen = library
     else:
         known = {p.name: p for p in library}
@@ -71,7 +77,10 @@ def _chosen(
                 raise BadInput(f"{path}: no property {n} (the properties are: {', '.join(known)})")
             chosen.append(known[n])
     if fairness:
-        chosen = [Property(p.name, p.says, p.formula, p.fairness + fairness, p.location, p.ltl) for p in chosen]
+        chosen = [
+            Property(p.name, p.says, p.formula, p.fairness + fairness, p.location, p.ltl)
+            for p in chosen
+        ]
     return chosen
 
 
@@ -109,7 +118,9 @@ def check_command(
         chosen_scenario = model.scenario(scenario)
     except ModelError as e:
         raise BadInput(str(e)) from None
-    props = _chosen(model, props_file, properties or [], every, ltl, fair_weak or [], fair_strong or [])
+    props = _chosen(
+        model, props_file, properties or [], every, ltl, fair_weak or [], fair_strong or []
+    )
     scenario_name = str(getattr(chosen_scenario, "name", scenario))
     sel = selection_named(selection)
     runs: list[Verification] = []
@@ -132,7 +143,9 @@ def check_command(
         except (LTLSyntaxError, PropertyError) as e:
             raise BadInput(f"{prop.location}: {prop.name}: {e}") from None
     documents = {
-        v.property.name: _document(v, target, scenario_name, scenario) for v in runs if v.result.trace is not None
+        v.property.name: _document(v, target, scenario_name, scenario)
+        for v in runs
+        if v.result.trace is not None
     }
     if as_json:
         out.write(json.dumps(_json(runs, documents, target, scenario_name), indent=1) + "\n")
@@ -190,19 +203,31 @@ def _report(
     from rich.table import Table
 
     console = Console(file=out, width=110, highlight=False, force_terminal=False, color_system=None)
-    intentions = "every schedule" if runs and runs[0].system.intentions_any else "the selection's schedule"
+    intentions = (
+        "every schedule" if runs and runs[0].system.intentions_any else "the selection's schedule"
+    )
     selection = runs[0].system.base_selection.name if runs else ""
-    console.print(f"{target}, scenario {scenario}: {len(runs)} propert{'y' if len(runs) == 1 else 'ies'} "
-                  f"({selection} selection, {intentions})")
+    console.print(
+        f"{target}, scenario {scenario}: {len(runs)} propert{'y' if len(runs) == 1 else 'ies'} "
+        f"({selection} selection, {intentions})"
+    )
     table = Table(box=box.SIMPLE_HEAD, show_edge=False, pad_edge=False)
-    for col, justify in (("property", "left"), ("verdict", "left"), ("states", "right"), ("transitions", "right"), ("time", "right")):
+    for col, justify in (
+        ("property", "left"),
+        ("verdict", "left"),
+        ("states", "right"),
+        ("transitions", "right"),
+        ("time", "right"),
+    ):
         table.add_column(col, justify=justify)  # type: ignore[arg-type]
     for v in runs:
         r = v.result
         verdict = str(r.verdict)
         if r.reason:
             verdict += f" ({r.reason})"
-        table.add_row(v.property.name, verdict, f"{r.states:,}", f"{r.transitions:,}", f"{r.seconds:.2f} s")
+        table.add_row(
+            v.property.name, verdict, f"{r.states:,}", f"{r.transitions:,}", f"{r.seconds:.2f} s"
+        )
     console.print(table)
     for v in runs:
         doc = documents.get(v.property.name)
@@ -216,7 +241,9 @@ def _report(
         out.write(format_steps(doc, world=world) + "\n")
 
 
-def _json(runs: list[Verification], documents: dict[str, dict[str, Any]], target: str, scenario: str) -> dict[str, Any]:
+def _json(
+    runs: list[Verification], documents: dict[str, dict[str, Any]], target: str, scenario: str
+) -> dict[str, Any]:
     return {
         "target": target,
         "scenario": scenario,
@@ -227,7 +254,11 @@ def _json(runs: list[Verification], documents: dict[str, dict[str, Any]], target
                 "formula": v.property.formula,
                 "ltl": v.property.expanded(),
                 "fairness": [str(f) for f in v.fairness],
-                **{k: val for k, val in v.result.to_json().items() if k not in ("trace", "property")},
+                **{
+                    k: val
+                    for k, val in v.result.to_json().items()
+                    if k not in ("trace", "property")
+                },
                 "counterexample": documents.get(v.property.name),
             }
             for v in runs
@@ -245,7 +276,9 @@ def _write_files(
     if not documents:
         for f in (trace_file, html_file):
             if f is not None:
-                err.write(f"agentbox: every property holds or is incomplete: no counterexample to write to {f}\n")
+                err.write(
+                    f"agentbox: every property holds or is incomplete: no counterexample to write to {f}\n"
+                )
         return
     several = len(documents) > 1
     for name, doc in documents.items():

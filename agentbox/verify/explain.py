@@ -27,7 +27,9 @@ class CounterexampleError(Exception):
     """A trace that is not a path of the system (a bug, or a fingerprint collision)."""
 
 
-def successor_matching(system: AgentSystem, before: State, label: str | None, after: State) -> Successor:
+def successor_matching(
+    system: AgentSystem, before: State, label: str | None, after: State
+) -> Successor:
     """The transition from ``before`` to ``after`` by ``label``, with its reasoning step."""
     for succ in system.expand(before):
         if succ.state == after and (label is None or succ.label == label):
@@ -126,7 +128,9 @@ def format_steps(doc: dict[str, Any], *, world: bool = True) -> str:
             head += "   <- the loop starts here"
         lines.append(head)
         if rec["percepts_added"] or rec["percepts_removed"]:
-            changes = [f"+{_bare(p)}" for p in rec["percepts_added"]] + [f"-{_bare(p)}" for p in rec["percepts_removed"]]
+            changes = [f"+{_bare(p)}" for p in rec["percepts_added"]] + [
+                f"-{_bare(p)}" for p in rec["percepts_removed"]
+            ]
             lines.append("  perceives  " + ", ".join(changes))
         if rec.get("event"):
             category = f" [{rec['category']}]" if rec.get("category") else ""
@@ -144,7 +148,10 @@ def format_steps(doc: dict[str, Any], *, world: bool = True) -> str:
             if not b.endswith("[source(percept)]"):
                 lines.append(f"  forgets    {b}")
         for f in rec["failures"]:
-            lines.append(f"  failure    {f['message']}" + ("; the intention is dropped" if f["dropped"] else ""))
+            lines.append(
+                f"  failure    {f['message']}"
+                + ("; the intention is dropped" if f["dropped"] else "")
+            )
         if rec.get("atoms"):
             lines.append("  atoms      " + ", ".join(rec["atoms"]))
         if world and rec.get("world") and rec["world"] != drawn:

@@ -15,7 +15,7 @@ from typing import Any
 
 __all__ = ["viewer", "write_viewer"]
 
-_PAGE = """<!DOCTYPE html>
+_PAGE = r"""<!DOCTYPE html>
 <html lang="en">
 <head>
 <meta charset="utf-8">

@@ -28,14 +28,25 @@ from pathlib import Path
 from agentbox.errors import BadInput
 from checker import Fairness, LTLSyntaxError, parse
 
-__all__ = ["PATTERNS", "Property", "PropertyFileError", "expand", "load_properties", "parse_properties"]
+__all__ = [
+    "PATTERNS",
+    "Property",
+    "PropertyFileError",
+    "expand",
+    "load_properties",
+    "parse_properties",
+]
 
 # name -> (arity, LTL template with {0}, {1}, meaning)
 PATTERNS: dict[str, tuple[int, str, str]] = {
     "never": (1, "G !({0})", "never(p): p holds in no state"),
     "always": (1, "G ({0})", "always(p): p holds in every state"),
     "eventually": (1, "F ({0})", "eventually(p): p holds in some state"),
-    "responds": (2, "G (({0}) -> F ({1}))", "responds(p, q): every p is followed, sooner or later, by q"),
+    "responds": (
+        2,
+        "G (({0}) -> F ({1}))",
+        "responds(p, q): every p is followed, sooner or later, by q",
+    ),
     "precedes": (2, "(!({1}) W ({0}))", "precedes(p, q): q does not happen before p has"),
     "preempts": (
         2,
@@ -96,7 +107,9 @@ def expand(formula: str) -> str:
                 arity, template, meaning = PATTERNS[name]
                 args = _split_args(formula[j + 1 : close])
                 if len(args) != arity:
-                    raise ValueError(f"{meaning} (it takes {arity} argument{'s' if arity > 1 else ''})")
+                    raise ValueError(
+                        f"{meaning} (it takes {arity} argument{'s' if arity > 1 else ''})"
+                    )
                 out.append("(" + template.format(*[expand(a) for a in args]) + ")")
             else:
                 out.append(formula[i : close + 1])  # an atom: its arguments are terms, not formulas
@@ -231,7 +244,10 @@ def parse_properties(text: str, source: str = "<properties>") -> list[Property]:
             else:
                 kind, _, pattern = rest.partition(" ")
                 if kind not in ("weak", "strong") or not pattern.strip():
-                    raise error(number, "fairness is 'fair weak LABEL' or 'fair strong LABEL' (labels may use * and ?)")
+                    raise error(
+                        number,
+                        "fairness is 'fair weak LABEL' or 'fair strong LABEL' (labels may use * and ?)",
+                    )
                 fair = current.setdefault("fair", [])
                 assert isinstance(fair, list)
                 fair.append(Fairness(kind, pattern.strip()))  # type: ignore[arg-type]

@@ -20,7 +20,7 @@ from agentbox.lang.printer import format_term
 from agentbox.runtime.agent import Agent
 from agentbox.runtime.environment import Environment
 from agentbox.runtime.models import Model, ModelError, load_model
-from agentbox.runtime.runner import RunOptions, Runner
+from agentbox.runtime.runner import Runner, RunOptions
 from agentbox.semantics.selection import Selection, selection_named
 from agentbox.semantics.step import Step, Transition
 from agentbox.verify.checking import build_system, checking_model
@@ -63,7 +63,9 @@ class _Forced(Environment):
                 self.world = world
                 return
         options = ", ".join(label for label, _ in self.model.outcomes(self.world))
-        self.problem = f"round {self.round}: the environment cannot do {wanted} here (it can do: {options})"
+        self.problem = (
+            f"round {self.round}: the environment cannot do {wanted} here (it can do: {options})"
+        )
         raise RuntimeError(self.problem)
 
     def percepts(self, agent: str) -> list[Struct]:
@@ -150,7 +152,11 @@ def replay_on_runtime(doc: dict[str, Any]) -> Replay:
         want = ([str(a) for a in rec["actions"]], (rec.get("plan") or {}).get("label"))
         if k >= len(seen):
             if want[0]:
-                return Replay(len(steps), matched, f"step {k + 1}: the run ended, the trace does {_step_summary(*want)}")
+                return Replay(
+                    len(steps),
+                    matched,
+                    f"step {k + 1}: the run ended, the trace does {_step_summary(*want)}",
+                )
             matched += 1
             continue
         t = seen[k]
@@ -181,11 +187,20 @@ def replay_in_checker(doc: dict[str, Any]) -> Replay:
                 found = succ
                 break
         if found is None:
-            return Replay(len(steps), matched, f"step {k + 1}: the checker has no quiet successor here")
+            return Replay(
+                len(steps), matched, f"step {k + 1}: the checker has no quiet successor here"
+            )
         t = found.step
-        got = ([format_term(a) for a in t.actions], t.option.plan.name if t.option is not None else None)
+        got = (
+            [format_term(a) for a in t.actions],
+            t.option.plan.name if t.option is not None else None,
+        )
         if got != want:
-            return Replay(len(steps), matched, f"step {k + 1}: the checker does {_step_summary(*got)}, the run {_step_summary(*want)}")
+            return Replay(
+                len(steps),
+                matched,
+                f"step {k + 1}: the checker does {_step_summary(*got)}, the run {_step_summary(*want)}",
+            )
         state = found.state
         matched += 1
     return Replay(len(steps), matched)
@@ -203,7 +218,9 @@ def replay_command(path: str, *, quiet: bool = False, out: TextIO | None = None)
         where, what = "on the runtime", "the counterexample"
     elif kind == "run":
         if doc.get("scenario") is None:
-            raise BadInput(f"{path}: a run of .asl files or a project cannot be replayed; only a model folder's run can")
+            raise BadInput(
+                f"{path}: a run of .asl files or a project cannot be replayed; only a model folder's run can"
+            )
         result = replay_in_checker(doc)
         where, what = "in the checker", "the run"
     else:
@@ -211,5 +228,7 @@ def replay_command(path: str, *, quiet: bool = False, out: TextIO | None = None)
     if result.ok:
         out.write(f"replayed {what} {where}: all {result.steps} steps do the same actions\n")
         return 0
-    out.write(f"replayed {what} {where}: {result.matched} of {result.steps} steps match; {result.mismatch}\n")
+    out.write(
+        f"replayed {what} {where}: {result.matched} of {result.steps} steps match; {result.mismatch}\n"
+    )
     return 1

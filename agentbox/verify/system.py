@@ -152,7 +152,9 @@ class Successor:
 
     __slots__ = ("label", "outcome", "percepts", "state", "step")
 
-    def __init__(self, label: str, outcome: str, percepts: Sequence[Struct], step: Step, state: State) -> None:
+    def __init__(
+        self, label: str, outcome: str, percepts: Sequence[Struct], step: Step, state: State
+    ) -> None:
         self.label = label
         self.outcome = outcome
         self.percepts = percepts
@@ -194,7 +196,11 @@ class _Categories:
         self.functor_only = isinstance(base, PrioritySelection) and base.functor_only
         self.order = tuple(base.order) if isinstance(base, PrioritySelection) else DEFAULT_PRIORITY
         self.beliefs = agent.beliefs
-        names = [n for c in priority_order(agent.beliefs, self.order) for n in category_names(agent.beliefs, c, self.functor_only)]
+        names = [
+            n
+            for c in priority_order(agent.beliefs, self.order)
+            for n in category_names(agent.beliefs, c, self.functor_only)
+        ]
         self.by_functor = all(type(n) is str for n in names)
         self.cache: dict[tuple[object, ...], str | None] = {}
 
@@ -305,7 +311,9 @@ class AgentSystem:
                 label = f"env:{outcome}"
                 if self.intentions_any and intention is not None:
                     label += f" run:{intention}"
-                yield Successor(label, outcome, percepts, step, State(agent, w, tuple(feedback), last))
+                yield Successor(
+                    label, outcome, percepts, step, State(agent, w, tuple(feedback), last)
+                )
 
     def _reason(self, state: State, percepts: Sequence[Struct]) -> list[Step]:
         if self.audit is not None:
@@ -354,7 +362,9 @@ class AgentSystem:
             added=step.added if "beliefs" in record else (),
             removed=step.removed if "beliefs" in record else (),
             default_over_specific=(
-                self.audit is not None and step.option is not None and id(step.option) in self.audit.flagged
+                self.audit is not None
+                and step.option is not None
+                and id(step.option) in self.audit.flagged
             ),
             dropped="failures" in record and any(f.dropped for f in step.failures),
         )

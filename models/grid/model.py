@@ -157,10 +157,7 @@ def load_scenario(path: Path) -> Scenario:
         destination=destination,
     )
     given = data.get("map", {})
-    if "edges" in given:
-        edges = {tuple(e) for e in given["edges"]}
-    else:
-        edges = set(scenario.true_edges())
+    edges = {tuple(e) for e in given["edges"]} if "edges" in given else set(scenario.true_edges())
     for a, b in given.get("wrong_edges", []):
         if a not in cells or b not in cells:
             raise ScenarioError(f"{path}: the wrong edge {a}-{b} names an unknown cell")

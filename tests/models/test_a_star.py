@@ -5,6 +5,7 @@ itself is compared too."""
 
 from __future__ import annotations
 
+import itertools
 import math
 import os
 from pathlib import Path
@@ -38,7 +39,7 @@ def program(edges: set[tuple[str, str]], start: str, goal: str, query: str, incl
             lines.append(f"locationName({cell(x, y)}, [{x}, {y}]).")
     lines += [f"possible({a}, {b})." for a, b in sorted(edges)]
     lines.append("!go.")
-    lines.append(f"+!go <- ?{query}({start}, {goal}, Path, Cost); .print(Cost, \" \", Path).")
+    lines.append(f'+!go <- ?{query}({start}, {goal}, Path, Cost); .print(Cost, " ", Path).')
     lines.append('-!go <- .print("none").')
     return "\n".join(lines)
 
@@ -58,10 +59,12 @@ def answer(text: str) -> tuple[float, list[str]] | None:
     return float(cost), cells
 
 
-def check_route(edges: set[tuple[str, str]], start: str, goal: str, found: tuple[float, list[str]]) -> None:
+def check_route(
+    edges: set[tuple[str, str]], start: str, goal: str, found: tuple[float, list[str]]
+) -> None:
     cost, cells = found
     assert cells[0] == start and cells[-1] == goal
-    assert all((a, b) in edges for a, b in zip(cells, cells[1:], strict=False))
+    assert all((a, b) in edges for a, b in itertools.pairwise(cells))
     assert cost == len(cells) - 1
 
 
@@ -97,7 +100,9 @@ NEIGHBOURS = [
     start=st.sampled_from(CELLS),
     goal=st.sampled_from(CELLS),
 )
-def test_box_a_star_and_agentspeak_a_star_find_equally_short_routes(kept: list[bool], start: str, goal: str) -> None:
+def test_box_a_star_and_agentspeak_a_star_find_equally_short_routes(
+    kept: list[bool], start: str, goal: str
+) -> None:
     edges = {e for e, k in zip(NEIGHBOURS, kept, strict=True) if k}
     fast = answer(program(edges, start, goal, "a_star", "box/a_star.asl"))
     slow = answer(program(edges, start, goal, "route", str(FIXTURE)))
@@ -131,7 +136,9 @@ def test_the_heuristic_must_be_a_number() -> None:
 JASON = os.environ.get("JASON_SOURCES")
 
 
-@pytest.mark.skipif(JASON is None, reason="set JASON_SOURCES to a Jason checkout to compare with its a_star.asl")
+@pytest.mark.skipif(
+    JASON is None, reason="set JASON_SOURCES to a Jason checkout to compare with its a_star.asl"
+)
 @settings(max_examples=10, deadline=None)
 @given(
     kept=st.lists(st.booleans(), min_size=len(NEIGHBOURS), max_size=len(NEIGHBOURS)),

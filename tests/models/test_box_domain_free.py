@@ -10,7 +10,7 @@ from agentbox.lang.ast import ListTerm, Number, Struct, atom
 from agentbox.lang.parser import parse_file
 from agentbox.runtime.agent import Agent
 from agentbox.runtime.environment import Environment
-from agentbox.runtime.runner import RunOptions, Runner
+from agentbox.runtime.runner import Runner, RunOptions
 from agentbox.semantics.program import load_agent
 
 AGENT = Path(__file__).parent / "warehouse" / "agent.asl"
@@ -27,7 +27,11 @@ def position(name: str) -> tuple[int, int]:
 
 def neighbours(name: str) -> list[str]:
     x, y = position(name)
-    return [cell(x + dx, y + dy) for dx, dy in ((1, 0), (-1, 0), (0, 1), (0, -1)) if 0 <= x + dx < 6 and 0 <= y + dy < 6]
+    return [
+        cell(x + dx, y + dy)
+        for dx, dy in ((1, 0), (-1, 0), (0, 1), (0, -1))
+        if 0 <= x + dx < 6 and 0 <= y + dy < 6
+    ]
 
 
 class Warehouse(Environment):
@@ -68,7 +72,11 @@ class Warehouse(Environment):
             self.people -= set(neighbours(self.at))
             return True
         target = str(action.args[0].functor)  # type: ignore[union-attr]
-        if target not in neighbours(self.at) or target in self.shelves | self.people | {self.unmapped} or self.docked:
+        if (
+            target not in neighbours(self.at)
+            or target in self.shelves | self.people | {self.unmapped}
+            or self.docked
+        ):
             self.collisions += 1
             return False
         self.at = target
@@ -84,7 +92,12 @@ class Warehouse(Environment):
 
 def robot(charge_low: int) -> Agent:
     free = [cell(x, y) for x in range(6) for y in range(6) if cell(x, y) not in Warehouse.shelves]
-    beliefs = [Struct("locationName", (atom(c), ListTerm((Number(position(c)[0]), Number(position(c)[1]))))) for c in free]
+    beliefs = [
+        Struct(
+            "locationName", (atom(c), ListTerm((Number(position(c)[0]), Number(position(c)[1]))))
+        )
+        for c in free
+    ]
     for c in free:
         for n in neighbours(c):
             if n in free:  # d1 is free as far as the map knows
@@ -139,4 +152,10 @@ def test_the_box_recharges_a_robot_that_knows_no_grid() -> None:
 def test_the_box_files_are_the_ones_the_grid_robot_uses() -> None:
     program = parse_file(AGENT)
     sources = {Path(p.loc.file).name for p in program.plans if p.loc is not None}
-    assert {"mission.asl", "navigation.asl", "map_update.asl", "resource.asl", "agent.asl"} <= sources
+    assert {
+        "mission.asl",
+        "navigation.asl",
+        "map_update.asl",
+        "resource.asl",
+        "agent.asl",
+    } <= sources

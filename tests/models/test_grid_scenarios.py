@@ -16,7 +16,11 @@ from agentbox.runtime.models import run_model
 from agentbox.semantics.selection import JasonSelection, PrioritySelection, Selection
 
 GRID = Path(__file__).resolve().parents[2] / "models" / "grid"
-NAMES = {(x, y): n for y, row in enumerate(["m n o p", "i j k l", "e f g h", "a b c d"]) for x, n in enumerate(row.split())}
+NAMES = {
+    (x, y): n
+    for y, row in enumerate(["m n o p", "i j k l", "e f g h", "a b c d"])
+    for x, n in enumerate(row.split())
+}
 
 
 @dataclass
@@ -77,7 +81,9 @@ class Run:
 def run(tmp_path: Path, scenario: str, selection: Selection | None = None) -> Run:
     out, err = io.StringIO(), io.StringIO()
     trace = tmp_path / f"{scenario}.json"
-    status = run_model(GRID, scenario=scenario, selection=selection, trace_file=str(trace), out=out, err=err)
+    status = run_model(
+        GRID, scenario=scenario, selection=selection, trace_file=str(trace), out=out, err=err
+    )
     return Run(status, out.getvalue() + err.getvalue(), json.loads(trace.read_text()))
 
 

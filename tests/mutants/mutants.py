@@ -106,6 +106,8 @@ def build(mutant: Mutant, into: Path) -> Path:
         target = model / mutant.file
         text = target.read_text(encoding="utf-8")
         if text.count(mutant.find) != 1:
-            raise AssertionError(f"mutant {mutant.name}: {mutant.file} no longer has the text it changes")
+            raise AssertionError(
+                f"mutant {mutant.name}: {mutant.file} no longer has the text it changes"
+            )
         target.write_text(text.replace(mutant.find, mutant.replace), encoding="utf-8")
     return model

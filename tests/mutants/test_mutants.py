@@ -25,7 +25,9 @@ def test_there_are_at_least_six_mutants_each_refuted_by_a_library_property() -> 
 
 
 @pytest.mark.parametrize("mutant", MUTANTS, ids=[m.name for m in MUTANTS])
-def test_the_mutant_is_refuted_and_its_counterexample_replays(mutant: Mutant, tmp_path: Path) -> None:
+def test_the_mutant_is_refuted_and_its_counterexample_replays(
+    mutant: Mutant, tmp_path: Path
+) -> None:
     folder = build(mutant, tmp_path)
     model = load_model(folder)
     scenario = model.scenario(mutant.scenario)
@@ -33,7 +35,13 @@ def test_the_mutant_is_refuted_and_its_counterexample_replays(mutant: Mutant, tm
     v = check_property(model, scenario, prop, selection=selection_named(mutant.selection))
     assert v.result.violated, f"{mutant.name} ({mutant.fault}) survives {prop.name}"
     assert v.result.trace is not None
-    doc = explain(v.system, v.result.trace, target=str(folder), scenario=mutant.scenario, property_name=prop.name)
+    doc = explain(
+        v.system,
+        v.result.trace,
+        target=str(folder),
+        scenario=mutant.scenario,
+        property_name=prop.name,
+    )
     doc["selection"] = v.system.base_selection.name
     replay = replay_on_runtime(doc)
     assert replay.ok, replay.mismatch

@@ -5,8 +5,6 @@ from __future__ import annotations
 from collections.abc import Callable, Hashable, Sequence
 
 import pytest
-from checker import UnknownAtom, check, parse
-from checker.ltl.syntax import atoms as formula_atoms
 
 from agentbox.lang.ast import Number, Struct
 from agentbox.lang.parser import parse_program
@@ -15,6 +13,8 @@ from agentbox.semantics.selection import JasonSelection, PrioritySelection, Sele
 from agentbox.verify.atoms import features
 from agentbox.verify.properties import expand
 from agentbox.verify.system import AgentSystem
+from checker import UnknownAtom, check, parse
+from checker.ltl.syntax import atoms as formula_atoms
 
 
 class Meter:
@@ -148,7 +148,12 @@ def test_model_propositions_come_from_the_checking_model() -> None:
 )
 def test_unknown_or_malformed_atoms_are_reported(formula: str, message: str) -> None:
     state = load_agent(parse_program(AGENT, "<meter>"), "meter")
-    system = AgentSystem(state, Meter(), PrioritySelection(), record=set(features([formula])) | {"actions", "category"})
+    system = AgentSystem(
+        state,
+        Meter(),
+        PrioritySelection(),
+        record=set(features([formula])) | {"actions", "category"},
+    )
     with pytest.raises(UnknownAtom, match=message):
         system.evaluator(formula)
 
@@ -164,7 +169,9 @@ def test_recording_only_what_the_property_needs_keeps_the_state_space_small() ->
     state = load_agent(parse_program(AGENT, "<meter>"), "meter")
     plain = check(AgentSystem(state, Meter(), PrioritySelection()), progress=False).states
     everything = check(
-        AgentSystem(state, Meter(), PrioritySelection(), record={"actions", "plan", "began", "beliefs"}),
+        AgentSystem(
+            state, Meter(), PrioritySelection(), record={"actions", "plan", "began", "beliefs"}
+        ),
         progress=False,
     ).states
     assert plain < everything

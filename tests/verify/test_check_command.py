@@ -15,7 +15,11 @@ ROOT = Path(__file__).resolve().parents[2]
 
 def agentbox(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess[str]:
     return subprocess.run(
-        [sys.executable, "-m", "agentbox.cli", *args], cwd=cwd, capture_output=True, text=True, timeout=600
+        [sys.executable, "-m", "agentbox.cli", *args],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        timeout=600,
     )
 
 
@@ -24,14 +28,29 @@ def test_every_library_property_holds_on_the_paper_scenario() -> None:
     assert r.returncode == 0, r.stdout + r.stderr
     lines = r.stdout.splitlines()
     assert lines[0].startswith("models/grid, scenario paper: 7 properties (priority selection")
-    for name in ("no-collision", "safety-preempts-movement", "resumes-after-recharge", "mission-completes"):
+    for name in (
+        "no-collision",
+        "safety-preempts-movement",
+        "resumes-after-recharge",
+        "mission-completes",
+    ):
         row = next(line for line in lines if line.startswith(name))
         assert row.split()[1] == "holds"
     assert r.stderr == ""
 
 
 def test_a_violation_prints_its_counterexample_and_exits_1() -> None:
-    r = agentbox("check", "models/grid", "--scenario", "paper", "-p", "no-collision", "--selection", "jason", "-q")
+    r = agentbox(
+        "check",
+        "models/grid",
+        "--scenario",
+        "paper",
+        "-p",
+        "no-collision",
+        "--selection",
+        "jason",
+        "-q",
+    )
     assert r.returncode == 1
     assert "no-collision is violated" in r.stdout
     assert "Counterexample, a path" in r.stdout
@@ -39,18 +58,49 @@ def test_a_violation_prints_its_counterexample_and_exits_1() -> None:
 
 
 def test_a_state_limit_gives_incomplete_and_exits_3() -> None:
-    r = agentbox("check", "models/grid", "--scenario", "paper", "-p", "no-collision", "--max-states", "20", "-q")
+    r = agentbox(
+        "check",
+        "models/grid",
+        "--scenario",
+        "paper",
+        "-p",
+        "no-collision",
+        "--max-states",
+        "20",
+        "-q",
+    )
     assert r.returncode == 3
     assert "incomplete (state limit of 20 reached)" in r.stdout
 
 
 def test_an_ad_hoc_formula_with_patterns() -> None:
-    r = agentbox("check", "models/grid", "--scenario", "mission", "--ltl", "eventually(at(d)) & never(collision) & always(did(honk(_)) -> !pedestrian_near)", "-q")
+    r = agentbox(
+        "check",
+        "models/grid",
+        "--scenario",
+        "mission",
+        "--ltl",
+        "eventually(at(d)) & never(collision) & always(did(honk(_)) -> !pedestrian_near)",
+        "-q",
+    )
     assert r.returncode == 0, r.stdout + r.stderr
 
 
 def test_json_results(tmp_path: Path) -> None:
-    r = agentbox("check", "models/grid", "--scenario", "paper", "-p", "no-collision", "-p", "mission-completes", "--selection", "jason", "--json", "-q")
+    r = agentbox(
+        "check",
+        "models/grid",
+        "--scenario",
+        "paper",
+        "-p",
+        "no-collision",
+        "-p",
+        "mission-completes",
+        "--selection",
+        "jason",
+        "--json",
+        "-q",
+    )
     assert r.returncode == 1
     doc = json.loads(r.stdout)
     verdicts = {res["property"]: res["verdict"] for res in doc["results"]}
@@ -62,7 +112,21 @@ def test_json_results(tmp_path: Path) -> None:
 def test_trace_and_html_files_and_their_replay(tmp_path: Path) -> None:
     trace = tmp_path / "cx.json"
     page = tmp_path / "cx.html"
-    r = agentbox("check", "models/grid", "--scenario", "pedestrian", "-p", "no-collision", "--selection", "jason", "--trace", str(trace), "--html", str(page), "-q")
+    r = agentbox(
+        "check",
+        "models/grid",
+        "--scenario",
+        "pedestrian",
+        "-p",
+        "no-collision",
+        "--selection",
+        "jason",
+        "--trace",
+        str(trace),
+        "--html",
+        str(page),
+        "-q",
+    )
     assert r.returncode == 1
     doc = json.loads(trace.read_text())
     assert doc["format"] == "agentbox-trace" and doc["kind"] == "counterexample"
@@ -75,7 +139,9 @@ def test_trace_and_html_files_and_their_replay(tmp_path: Path) -> None:
 
 def test_a_run_replays_in_the_checker(tmp_path: Path) -> None:
     trace = tmp_path / "run.json"
-    r = agentbox("run", "models/grid", "--scenario", "map-error", "--no-grid", "--trace", str(trace))
+    r = agentbox(
+        "run", "models/grid", "--scenario", "map-error", "--no-grid", "--trace", str(trace)
+    )
     assert r.returncode == 0
     replay = agentbox("replay", str(trace))
     assert replay.returncode == 0
@@ -104,7 +170,10 @@ def test_a_tampered_trace_does_not_replay(tmp_path: Path) -> None:
         (["check", "models/grid", "--ltl", "G(colission)", "-q"], "unknown atom"),
         (["check", "models/grid", "--ltl", "G(x)", "--all"], "not both"),
         (["check", "examples", "--all"], "not a model folder"),
-        (["check", "models/grid", "--all", "--trace", "/nonexistent/dir/x.json"], "the folder does not exist"),
+        (
+            ["check", "models/grid", "--all", "--trace", "/nonexistent/dir/x.json"],
+            "the folder does not exist",
+        ),
         (["check", "models/grid", "--all", "--props", "nosuch.props"], "cannot read it"),
         (["replay", "nosuch.json"], "cannot read it"),
         (["replay", "README.md"], "not JSON"),

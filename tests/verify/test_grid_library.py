@@ -41,7 +41,9 @@ def test_every_library_property_holds(scenario: str) -> None:
 def test_a_run_is_a_path_of_the_state_graph(scenario: str, tmp_path: Path) -> None:
     trace = tmp_path / "run.json"
     out = io.StringIO()
-    assert run_model(GRID, scenario=scenario, trace_file=str(trace), grid=False, out=out, err=out) == 0
+    assert (
+        run_model(GRID, scenario=scenario, trace_file=str(trace), grid=False, out=out, err=out) == 0
+    )
     doc = json.loads(trace.read_text())
     replay = replay_in_checker(doc)
     assert replay.ok, replay.mismatch

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import pytest
-from checker import Fairness, parse
 
 from agentbox.verify.properties import PATTERNS, PropertyFileError, expand, parse_properties
+from checker import Fairness, parse
 
 
 def test_patterns_expand_into_ltl() -> None:
@@ -52,7 +52,11 @@ property second
 
 def test_a_props_file_gives_names_sentences_formulas_and_fairness() -> None:
     first, second = parse_properties(TEXT, "t.props")
-    assert (first.name, first.says, first.formula) == ("first", "A first property, over two lines.", "never(bad)")
+    assert (first.name, first.says, first.formula) == (
+        "first",
+        "A first property, over two lines.",
+        "never(bad)",
+    )
     assert first.location == "t.props:3" and first.fairness == ()
     assert second.formula == "eventually( good)"
     assert second.fairness == (Fairness("weak", "env:*"), Fairness("strong", "run:1"))
@@ -67,7 +71,10 @@ def test_a_props_file_gives_names_sentences_formulas_and_fairness() -> None:
         ("property a\n  holds never(\n", "t.props:2: in the formula of a"),
         ("property a\n  holds G (x &)\n", "t.props:2: in the formula of a"),
         ("property a\n  holds x\n  fair sometimes env:*\n", "t.props:3: fairness is"),
-        ("property a\n  holds x\nproperty a\n  holds y\n", "t.props:3: the property a is defined twice"),
+        (
+            "property a\n  holds x\nproperty a\n  holds y\n",
+            "t.props:3: the property a is defined twice",
+        ),
         ("property a b\n  holds x\n", "t.props:1: expected 'property NAME'"),
         ("property a\n  color red\n", "t.props:2: expected says, holds or fair"),
     ],

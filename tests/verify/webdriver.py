@@ -45,7 +45,12 @@ class Browser:
                     "browserName": "chrome",
                     "goog:chromeOptions": {
                         "binary": browser,
-                        "args": ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage"],
+                        "args": [
+                            "--headless=new",
+                            "--no-sandbox",
+                            "--disable-gpu",
+                            "--disable-dev-shm-usage",
+                        ],
                     },
                 }
             }
