@@ -82,23 +82,43 @@ class PrioritySelection(Selection):
         self.order = tuple(order)
         self.functor_only = functor_only
         self.name = "authors" if functor_only else "priority"
+        self._cached: tuple[tuple[str, ...], tuple[object, ...], _Ranking] | None = None
 
     def select_event(self, step: Step) -> list[int]:
+        """The first pending event of the highest category that has one (the first event when
+        none has a category)."""
         events = step.events
         if len(events) == 1:
             return [0]
-        bb = step.beliefs
-        for category in priority_order(bb, self.order):
-            names = self._names(bb, category)
-            if not names:
-                continue
-            for idx, e in enumerate(events):
-                if _matches(e.trigger, names, self.functor_only):
-                    return [idx]
-        return [0]
+        ranking = self._ranking(step.beliefs)
+        best, best_rank = 0, ranking.none
+        for idx, e in enumerate(events):
+            r = ranking.of(e.trigger)
+            if r < best_rank:
+                best, best_rank = idx, r
+                if r == 0:
+                    break
+        return [best]
 
-    def _names(self, bb: BeliefBase, category: str) -> list[object]:
-        return category_names(bb, category, self.functor_only)
+    def _ranking(self, bb: BeliefBase) -> _Ranking:
+        """The rank of each category's triggers, kept while the category beliefs are the same
+        (they are shared, unchanged, between the belief bases of successive cycles)."""
+        order = tuple(priority_order(bb, self.order))
+        arities = range(6) if self.functor_only else (1,)
+        sources = tuple(bb.predicate(c, a) for c in order for a in arities)
+        cached = self._cached
+        if (
+            cached is not None
+            and cached[0] == order
+            and all(x is y for x, y in zip(cached[1], sources, strict=True))
+        ):
+            return cached[2]
+        ranking = _Ranking(len(order))
+        for rank, category in enumerate(order):
+            for name in category_names(bb, category, self.functor_only):
+                ranking.add(rank, name)
+        self._cached = (order, sources, ranking)
+        return ranking
 
     def select_option(self, step: Step, options: list[Option]) -> list[Option]:
         """The first option whose plan has a context; failing that, the first default plan."""
@@ -109,6 +129,31 @@ class PrioritySelection(Selection):
 
     def __repr__(self) -> str:
         return f"PrioritySelection(order={list(self.order)}, functor_only={self.functor_only})"
+
+
+class _Ranking:
+    """Category ranks of triggers: 0 for the first category, ``none`` for no category."""
+
+    __slots__ = ("by_functor", "none", "triggers")
+
+    def __init__(self, categories: int) -> None:
+        self.none = categories
+        self.by_functor: dict[str, int] = {}
+        self.triggers: list[tuple[int, Trigger]] = []
+
+    def add(self, rank: int, name: object) -> None:
+        if type(name) is str:
+            self.by_functor.setdefault(name, rank)
+        elif isinstance(name, Trigger):
+            self.triggers.append((rank, name))
+
+    def of(self, t: Trigger) -> int:
+        lit = t.literal
+        r = self.by_functor.get(lit.functor, self.none) if type(lit) is Struct else self.none
+        for rank, trigger in self.triggers:
+            if rank < r and _matches(t, [trigger], False):
+                r = rank
+        return r
 
 
 def priority_order(bb: BeliefBase, default: Sequence[str]) -> Sequence[str]:
