@@ -3,6 +3,12 @@
 Terms print in Jason's compact style (``p(a,b)[source(self)]``, ``[1,2|T]``, numbers as Jason
 prints them), operators with spaces and only the parentheses precedence needs; plans print one
 body formula per line, as Jason programs are usually laid out.
+
+:func:`jason_text` is the text Jason itself gives a term at run time (its ``toString``: what
+``.print`` shows, what ``.term2string`` makes): the same, except that every relational, logical
+and arithmetic expression is in parentheses as Jason's ``BinaryStructure`` and ``ArithExpr``
+write them — ``(5 > 10)``, ``(a & b)``, ``not (a)``, ``(X+1)``, ``(-X)``. It reads back as the
+same term too.
 """
 
 from __future__ import annotations
@@ -45,6 +51,7 @@ from agentbox.lang.ast import (
 __all__ = [
     "format_number",
     "format_term",
+    "jason_text",
     "print_body",
     "print_item",
     "print_plan",
@@ -180,6 +187,44 @@ def _bare(t: Term) -> str:
     raise TypeError(f"not a term: {t!r}")
 
 
+# ---- Jason's toString ------------------------------------------------------------------------
+
+# ArithExpr's operators: no spaces, except around the word operators
+_JASON_ARITH = {"+": "+", "-": "-", "*": "*", "/": "/", "**": "**", "div": " div ", "mod": " mod "}
+
+
+def jason_text(t: Term) -> str:
+    """The text Jason's ``toString`` gives ``t``: as :func:`format_term`, but each relational,
+    logical and arithmetic expression in parentheses (``(5 > 10)``, ``(X+1)``, ``not (a)``)."""
+    if type(t) is Struct:
+        return _struct(t, jason=True)
+    if type(t) is ListTerm:
+        items = ",".join(jason_text(i) for i in t.items)
+        return f"[{items}]" if t.tail is None else f"[{items}|{jason_text(t.tail)}]"
+    if type(t) is Var:
+        if not t.annots:
+            return _var(t)
+        return (
+            _var(Var(t.name, (), t.negated, t.ns))
+            + "["
+            + ",".join(jason_text(a) for a in t.annots)
+            + "]"
+        )
+    if type(t) is RelExpr:
+        return f"({jason_text(t.left)} {t.op.value} {jason_text(t.right)})"
+    if type(t) is And:
+        return f"({jason_text(t.left)} & {jason_text(t.right)})"
+    if type(t) is Or:
+        return f"({jason_text(t.left)} | {jason_text(t.right)})"
+    if type(t) is Not:
+        return f"not ({jason_text(t.operand)})"
+    if type(t) is BinOp:
+        return f"({jason_text(t.left)}{_JASON_ARITH[t.op.value]}{jason_text(t.right)})"
+    if type(t) is UnaryMinus:
+        return f"(-{jason_text(t.operand)})"
+    return _bare(t)
+
+
 def _annots(annots: tuple[Term, ...]) -> str:
     if not annots:
         return ""
@@ -196,7 +241,7 @@ def _prefix(negated: bool, ns: Term | None) -> str:
     return s + ("~" if negated else "")
 
 
-def _struct(s: Struct) -> str:
+def _struct(s: Struct, jason: bool = False) -> str:
     name = _quote_atom(s.functor)
     if name[0] != "'":
         plain = not s.args and not s.annots and not s.negated and s.ns is None
@@ -206,6 +251,12 @@ def _struct(s: Struct) -> str:
         ):
             name = "'" + s.functor + "'"
     head = _prefix(s.negated, s.ns) + name
+    if jason:
+        if s.args:
+            head += "(" + ",".join(jason_text(a) for a in s.args) + ")"
+        if s.annots:
+            head += "[" + ",".join(jason_text(a) for a in s.annots) + "]"
+        return head
     if s.args:
         head += "(" + ",".join(_term(a, _OR) for a in s.args) + ")"
     return head + _annots(s.annots)

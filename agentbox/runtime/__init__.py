@@ -2,7 +2,7 @@
 
 from agentbox.runtime.agent import Agent
 from agentbox.runtime.environment import AcceptEnvironment, Environment, NoEnvironment, percept
-from agentbox.runtime.runner import RunOptions, RunResult, Runner
+from agentbox.runtime.runner import Runner, RunOptions, RunResult
 
 __all__ = [
     "AcceptEnvironment",

@@ -63,12 +63,19 @@ class Agent:
         """The agent programmed by the file ``path`` (named after the file unless ``name``)."""
         program = parse_file(path, include_path)
         return cls(
-            load_agent(program, name or Path(path).stem, extra_beliefs=_lits(beliefs), extra_goals=_lits(goals)),
+            load_agent(
+                program,
+                name or Path(path).stem,
+                extra_beliefs=_lits(beliefs),
+                extra_goals=_lits(goals),
+            ),
             selection,
         )
 
     @classmethod
-    def from_source(cls, text: str, name: str = "agent", selection: Selection | None = None) -> Agent:
+    def from_source(
+        cls, text: str, name: str = "agent", selection: Selection | None = None
+    ) -> Agent:
         """The agent programmed by ``text``."""
         return cls(load_agent(parse_program(text, f"<{name}>"), name), selection)
 
@@ -92,15 +99,27 @@ class Agent:
         percepts: Iterable[Struct] | None = None,
         messages: Sequence[Message] = (),
         feedback: Sequence[tuple[int, bool, str]] = (),
+        *,
+        jump_clock: bool = True,
     ) -> Step:
         """Run one reasoning cycle and return the working step, whose record fields
         (``outputs``, ``actions``, ``failures``, ``sent``...) say what it did — for runners that
-        do not need a :class:`Transition` object every cycle."""
+        do not need a :class:`Transition` object every cycle. ``jump_clock=False`` for a
+        runner that keeps the agent's clock itself (see ``reason``)."""
         step = self._step
         step.next_cycle(tuple(feedback) if feedback else ())
-        reason(step, self.selection, percepts, messages)
+        if jump_clock:  # the default, not passed: this is the hot path of long runs
+            reason(step, self.selection, percepts, messages)
+        else:
+            reason(step, self.selection, percepts, messages, jump_clock=False)
         self.cycles += 1
         return step
+
+    def set_agents(self, names: Iterable[str] | None) -> None:
+        """The names of the agents of the agent's system (None: not known). Once known, a
+        ``.send`` to any other name fails with ``error(receiver_not_found)``, as in Jason."""
+        step = self._step
+        step.config = step.config.with_agents(names)
 
     def pending_action_id(self, action: Struct) -> int:
         """The identifier of a pending action emitted by the last step (to report its result)."""
@@ -194,7 +213,9 @@ class Agent:
 
         lit = _lit(goal) if isinstance(goal, str) else goal
         step = self._step
-        step.events += (Event(Trigger(TriggerOp.ADD, TriggerType.ACHIEVE, event_literal(lit, {}, step.query))),)
+        step.events += (
+            Event(Trigger(TriggerOp.ADD, TriggerType.ACHIEVE, event_literal(lit, {}, step.query))),
+        )
 
     def deliver(self, message: Message) -> None:
         """Put a message in the agent's mailbox (it is read at the next cycle)."""

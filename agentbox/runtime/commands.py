@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import os
 import sys
+from pathlib import Path
 from typing import TextIO
 
 from agentbox.errors import BadInput
 from agentbox.runtime.project import ProjectError, load_project
-from agentbox.runtime.runner import RunOptions, Runner
+from agentbox.runtime.runner import Runner, RunOptions
 from agentbox.semantics.selection import JasonSelection, PrioritySelection, Selection
 
 __all__ = ["run_command"]
@@ -21,6 +23,22 @@ def _selection(name: str | None) -> Selection | None:
     if name == "authors":
         return PrioritySelection(functor_only=True)
     return JasonSelection()
+
+
+def check_trace_file(trace_file: str) -> None:
+    """Bad input unless a trace can be written to ``trace_file`` (checked before the run, so
+    that a long run is not lost to a mistyped folder). Nothing is created."""
+    path = Path(trace_file)
+    folder = path.parent
+    if path.is_dir():
+        raise BadInput(f"--trace {trace_file}: is a folder, not a file")
+    if not folder.is_dir():
+        raise BadInput(f"--trace {trace_file}: the folder {folder} does not exist")
+    if path.exists():
+        if not os.access(path, os.W_OK):
+            raise BadInput(f"--trace {trace_file}: the file cannot be written")
+    elif not os.access(folder, os.W_OK | os.X_OK):
+        raise BadInput(f"--trace {trace_file}: cannot write in the folder {folder}")
 
 
 def run_command(
@@ -43,11 +61,11 @@ def run_command(
 ) -> int:
     """Run and return the exit status (0 normal end, 1 an unhandled error in an agent or the
     environment). Bad input raises an exception the CLI reports with status 2."""
-    from pathlib import Path
-
     out = out or sys.stdout
     err = err or sys.stderr
     sel = _selection(selection)
+    if trace_file:
+        check_trace_file(trace_file)
     if len(targets) == 1 and (Path(targets[0]) / "model.py").is_file():
         from agentbox.runtime.models import run_model
 
@@ -95,5 +113,8 @@ def run_command(
     if trace is not None and trace_file:
         from agentbox.runtime.trace import trace_document, write_trace
 
-        write_trace(trace_file, trace_document("run", project.description, [a.name for a in project.agents], trace))
+        write_trace(
+            trace_file,
+            trace_document("run", project.description, [a.name for a in project.agents], trace),
+        )
     return 1 if result.failed else 0

@@ -25,8 +25,8 @@ from agentbox.lang.ast import Struct
 
 __all__ = [
     "AcceptEnvironment",
-    "EnvironmentError",
     "Environment",
+    "EnvironmentError",
     "NoEnvironment",
     "load_environment",
     "percept",
@@ -130,7 +130,9 @@ def load_environment(spec: str | None, args: Sequence[Any] = ()) -> Environment:
     try:
         env = cls(*args)
     except Exception as e:
-        raise EnvironmentError(f"cannot create the environment {cls_name}: {type(e).__name__}: {e}") from None
+        raise EnvironmentError(
+            f"cannot create the environment {cls_name}: {type(e).__name__}: {e}"
+        ) from None
     for method in ("percepts", "execute"):
         if not callable(getattr(env, method, None)):
             raise EnvironmentError(f"{cls_name} is not an environment: it has no {method}() method")

@@ -10,8 +10,9 @@
 Read here: the agents (name, source file — ``name.asl`` by default —, options ``beliefs`` and
 ``goals``, and a count ``#N`` that makes agents ``name1``...``nameN``), the environment (its class
 name and arguments) and ``aslSourcePath``. Infrastructure, execution control, class paths and
-directives are accepted and ignored; an agent class or architecture written in Java cannot be
-used and is reported.
+directives are checked and ignored; an agent class or architecture written in Java cannot be
+used and is reported. Anything else — an unknown section, a stray word — is an error, as in
+Jason's grammar.
 """
 
 from __future__ import annotations
@@ -19,12 +20,13 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import NamedTuple
 
-__all__ = ["AgentDecl", "MasDecl", "Mas2jError", "parse_mas2j"]
+__all__ = ["AgentDecl", "Mas2jError", "MasDecl", "parse_mas2j"]
 
 
 class Mas2jError(Exception):
-    """A ``.mas2j`` file that cannot be read, located ``file:line``."""
+    """A ``.mas2j`` file that cannot be read, located ``file:line:column``."""
 
 
 @dataclass(frozen=True)
@@ -81,159 +83,300 @@ _TOKEN = re.compile(
 )
 
 
-def _tokens(text: str, path: str) -> list[tuple[str, str, int]]:
-    out: list[tuple[str, str, int]] = []
+class _Tok(NamedTuple):
+    kind: str  # str, num, id or sym
+    text: str
+    line: int
+    col: int
+    start: int
+    end: int
+
+
+def _tokens(text: str, path: str) -> list[_Tok]:
+    out: list[_Tok] = []
     pos = 0
+    line, line_start = 1, 0
     while pos < len(text):
         m = _TOKEN.match(text, pos)
         if m is None:
-            line = text.count("\n", 0, pos) + 1
-            raise Mas2jError(f"{path}:{line}: unexpected character {text[pos]!r}")
+            raise Mas2jError(
+                f"{path}:{line}:{pos - line_start + 1}: unexpected character {text[pos]!r}"
+            )
         kind = m.lastgroup
         if kind is not None:
-            out.append((kind, m.group(kind), text.count("\n", 0, m.start()) + 1))
+            out.append(
+                _Tok(kind, m.group(kind), line, m.start() - line_start + 1, m.start(), m.end())
+            )
+        chunk = m.group(0)
+        newlines = chunk.count("\n")
+        if newlines:
+            line += newlines
+            line_start = m.start() + chunk.rindex("\n") + 1
         pos = m.end()
     return out
 
 
-_SECTIONS = ("infrastructure", "environment", "executionControl", "agents", "aslSourcePath", "classpath", "directives")
+_SECTIONS = (
+    "infrastructure",
+    "environment",
+    "executionControl",
+    "agents",
+    "aslSourcePath",
+    "classpath",
+    "directives",
+)
 _JAVA = ("agentClass", "agentArchClass", "beliefBaseClass", "controllerClass")
 
 
+class _Parser:
+    """Jason's mas2j grammar (``MAS2JavaParser.jj``), reading the sections in any order."""
+
+    def __init__(self, path: Path, text: str) -> None:
+        self.path = path
+        self.toks = _tokens(text, str(path))
+        self.i = 0
+        self.text = text
+
+    # ---- tokens ----------------------------------------------------------------------------
+
+    def peek(self, k: int = 0) -> _Tok | None:
+        j = self.i + k
+        return self.toks[j] if j < len(self.toks) else None
+
+    def fail(self, message: str) -> Mas2jError:
+        tok = self.peek()
+        if tok is not None:
+            return Mas2jError(f"{self.path}:{tok.line}:{tok.col}: {message}")
+        if self.toks:  # at the end of the file: just after the last token
+            last = self.toks[-1]
+            return Mas2jError(f"{self.path}:{last.line}:{last.col + len(last.text)}: {message}")
+        return Mas2jError(f"{self.path}:1:1: {message}")
+
+    def found(self) -> str:
+        tok = self.peek()
+        return "the end of the file" if tok is None else f"'{tok.text}'"
+
+    def at(self, *texts: str) -> bool:
+        tok = self.peek()
+        return tok is not None and tok.text in texts and tok.kind != "str"
+
+    def expect(self, value: str) -> None:
+        if not self.at(value):
+            raise self.fail(f"expected '{value}', found {self.found()}")
+        self.i += 1
+
+    def take(self, kind: str, what: str) -> str:
+        tok = self.peek()
+        if tok is None or tok.kind != kind:
+            raise self.fail(f"expected {what}, found {self.found()}")
+        self.i += 1
+        return tok.text
+
+    def at_section(self) -> bool:
+        tok, after = self.peek(), self.peek(1)
+        return tok is not None and tok.kind == "id" and after is not None and after.text == ":"
+
+    # ---- the grammar -----------------------------------------------------------------------
+
+    def mas(self) -> MasDecl:
+        if not self.toks or self.toks[0].text != "MAS":
+            raise self.fail("a .mas2j file starts with 'MAS name {'")
+        self.i = 1
+        mas_name = self.take("id", "the name of the MAS after 'MAS'")
+        self.expect("{")
+        agents: list[AgentDecl] = []
+        env: str | None = None
+        env_args: list[str] = []
+        paths: list[str] = []
+        while not self.at("}"):
+            tok = self.peek()
+            if tok is None:
+                raise self.fail("expected '}'")
+            if tok.kind != "id" or tok.text not in _SECTIONS or not self.at_section():
+                raise self.fail(
+                    f"expected a section (one of {', '.join(_SECTIONS)}) or '}}', found {self.found()}"
+                )
+            word = tok.text
+            self.i += 2
+            if word == "agents":
+                agents.extend(self.agents())
+            elif word == "environment":
+                env, args = self.class_def("the environment's class")
+                env_args.extend(args)
+                self.location()
+            elif word == "executionControl":
+                self.class_def("the execution control's class")
+                self.location()
+            elif word == "infrastructure":
+                self.class_def("the infrastructure")
+            elif word == "directives":
+                self.directives()
+            else:  # aslSourcePath, classpath: strings, each followed by ';'
+                values = self.strings(word)
+                if word == "aslSourcePath":
+                    paths.extend(values)
+        self.expect("}")
+        if self.peek() is not None:
+            raise self.fail(f"unexpected {self.found()} after the end of the MAS")
+        if not agents:
+            raise Mas2jError(f"{self.path}: the MAS declares no agents")
+        return MasDecl(mas_name, self.path, tuple(agents), env, tuple(env_args), tuple(paths))
+
+    def location(self) -> None:
+        if self.at("at"):
+            self.i += 1
+            self.take("str", "a host name (a string) after 'at'")
+
+    def class_def(self, what: str, top: bool = True) -> tuple[str, list[str]]:
+        """``name.of.Class(param, ...)``: the name and the parameters' text (at the top level,
+        strings without their quotes)."""
+        name = self.take("id", what)
+        args: list[str] = []
+        if self.at("("):
+            self.i += 1
+            if not self.at(")"):
+                args.append(self.parameter(top))
+                while self.at(","):
+                    self.i += 1
+                    args.append(self.parameter(top))
+            self.expect(")")
+        return name, args
+
+    def parameter(self, top: bool) -> str:
+        """A class's parameter: a class (with its own parameters), a number, a string or a
+        list of parameters, as text."""
+        tok = self.peek()
+        if tok is not None and tok.kind == "str":
+            self.i += 1
+            return tok.text[1:-1] if top else tok.text
+        if tok is not None and tok.kind == "num":
+            self.i += 1
+            return tok.text
+        if tok is not None and tok.text == "[":
+            self.i += 1
+            items = [self.parameter(False)]
+            while self.at(","):
+                self.i += 1
+                items.append(self.parameter(False))
+            self.expect("]")
+            return "[" + ", ".join(items) + "]"
+        name, args = self.class_def("a parameter (a name, number, string or list)", top=False)
+        return f"{name}({','.join(args)})" if args else name
+
+    def strings(self, section: str) -> list[str]:
+        values: list[str] = []
+        while True:
+            tok = self.peek()
+            if tok is None or tok.kind != "str":
+                break
+            values.append(tok.text[1:-1])
+            self.i += 1
+            if self.at(";"):
+                self.i += 1
+        if not values:
+            raise self.fail(f"expected a string (a path) in {section}, found {self.found()}")
+        return values
+
+    def directives(self) -> None:
+        """``name = a.Class; ...``."""
+        while True:
+            self.take("id", "a directive's name")
+            self.expect("=")
+            self.class_def("the directive's class")
+            self.expect(";")
+            if self.peek() is None or self.at("}") or self.at_section():
+                return
+
+    def agents(self) -> list[AgentDecl]:
+        out: list[AgentDecl] = []
+        while True:
+            tok = self.peek()
+            if tok is None or tok.text == "}":
+                break
+            if self.at_section():
+                if tok.text in _SECTIONS:
+                    break
+                raise self.fail(
+                    f"expected an agent or a section (one of {', '.join(_SECTIONS)}), found '{tok.text}:'"
+                )
+            out.append(self.agent())
+        if not out:
+            raise self.fail(f"expected an agent after 'agents:', found {self.found()}")
+        return out
+
+    def agent(self) -> AgentDecl:
+        name = self.take("id", "an agent name")
+        source: str | None = None
+        count = 1
+        options: list[tuple[str, str]] = []
+        java: list[tuple[str, str]] = []
+        first = True
+        while not self.at(";"):
+            tok = self.peek()
+            if tok is None:
+                raise self.fail(f"expected ';' after the declaration of agent '{name}'")
+            word = tok.text
+            if tok.kind == "id" and word in _JAVA:
+                self.i += 1
+                java.append((word, self.class_def(f"the class of {word}")[0]))
+            elif tok.kind == "sym" and word == "[":
+                self.i += 1
+                options.extend(self.options(name))
+            elif tok.kind == "sym" and word == "#":
+                self.i += 1
+                count = int(self.take("num", "a number after '#'"))
+            elif tok.kind == "id" and word == "at":
+                self.location()
+            elif first and tok.kind == "str":
+                source = word[1:-1]
+                self.i += 1
+            elif first and (tok.kind == "id" or word in ("/", ".")):
+                source = self.file_name()
+            else:
+                raise self.fail(f"unexpected '{word}' in the declaration of agent '{name}'")
+            first = False
+        self.i += 1  # the ';'
+        return AgentDecl(name, source, count, tuple(options), tuple(java))
+
+    def file_name(self) -> str:
+        """A source file: a name, or a path (``src/a.asl``, ``./b``) written without spaces."""
+        tok = self.peek()
+        assert tok is not None
+        parts = [tok.text]
+        end = tok.end
+        self.i += 1
+        while True:
+            nxt = self.peek()
+            if nxt is None or nxt.start != end or not (nxt.kind == "id" or nxt.text in ("/", ".")):
+                break
+            parts.append(nxt.text)
+            end = nxt.end
+            self.i += 1
+        return "".join(parts)
+
+    def options(self, agent: str) -> list[tuple[str, str]]:
+        """``key=value, ...]`` (after the ``[``)."""
+        out: list[tuple[str, str]] = []
+        while True:
+            key = self.take("id", f"an option of agent '{agent}' (key=value)")
+            self.expect("=")
+            tok = self.peek()
+            if tok is None or tok.kind == "sym":
+                raise self.fail(f"expected the value of option '{key}', found {self.found()}")
+            self.i += 1
+            out.append((key, tok.text[1:-1] if tok.kind == "str" else tok.text))
+            if self.at("]"):
+                self.i += 1
+                return out
+            self.expect(",")
+
+
 def parse_mas2j(path: str | Path) -> MasDecl:
-    """Read a ``.mas2j`` file."""
+    """Read a ``.mas2j`` file; a :class:`Mas2jError` located ``file:line:column`` if it does not
+    follow Jason's grammar."""
     p = Path(path)
     try:
         text = p.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as e:
         raise Mas2jError(f"{p}: cannot read the file: {e}") from None
-    toks = _tokens(text, str(p))
-    i = 0
-
-    def fail(message: str) -> Mas2jError:
-        line = toks[i][2] if i < len(toks) else (toks[-1][2] if toks else 1)
-        return Mas2jError(f"{p}:{line}: {message}")
-
-    def expect(value: str) -> None:
-        nonlocal i
-        if i >= len(toks) or toks[i][1] != value:
-            raise fail(f"expected '{value}'")
-        i += 1
-
-    if not toks or toks[0][1] != "MAS":
-        raise fail("a .mas2j file starts with 'MAS name {'")
-    i = 1
-    if i >= len(toks) or toks[i][0] != "id":
-        raise fail("expected the name of the MAS after 'MAS'")
-    mas_name = toks[i][1]
-    i += 1
-    expect("{")
-    agents: list[AgentDecl] = []
-    env: str | None = None
-    env_args: list[str] = []
-    paths: list[str] = []
-    while i < len(toks) and toks[i][1] != "}":
-        kind, word, _ = toks[i]
-        if kind != "id" or word not in _SECTIONS or i + 1 >= len(toks) or toks[i + 1][1] != ":":
-            raise fail(f"expected a section (one of {', '.join(_SECTIONS)}), found '{word}'")
-        i += 2
-        if word == "agents":
-            while i < len(toks) and not (toks[i][0] == "id" and toks[i][1] in _SECTIONS and i + 1 < len(toks) and toks[i + 1][1] == ":") and toks[i][1] != "}":
-                decl, i = _agent(toks, i, fail)
-                agents.append(decl)
-        elif word == "environment":
-            if i >= len(toks) or toks[i][0] != "id":
-                raise fail("expected the environment's class")
-            env = toks[i][1]
-            i += 1
-            if i < len(toks) and toks[i][1] == "(":
-                i += 1
-                while i < len(toks) and toks[i][1] != ")":
-                    if toks[i][1] != ",":
-                        env_args.append(toks[i][1].strip('"'))
-                    i += 1
-                expect(")")
-            i = _skip_location(toks, i)
-        elif word == "aslSourcePath":
-            while i < len(toks) and toks[i][0] == "str":
-                paths.append(toks[i][1][1:-1])
-                i += 1
-                if i < len(toks) and toks[i][1] == ";":
-                    i += 1
-        else:  # infrastructure, executionControl, classpath, directives: skip to the next section
-            while i < len(toks) and toks[i][1] != "}" and not (
-                toks[i][0] == "id" and toks[i][1] in _SECTIONS and i + 1 < len(toks) and toks[i + 1][1] == ":"
-            ):
-                if toks[i][1] == "(":
-                    depth = 0
-                    while i < len(toks):
-                        depth += toks[i][1] == "("
-                        depth -= toks[i][1] == ")"
-                        i += 1
-                        if depth == 0:
-                            break
-                    continue
-                i += 1
-    expect("}")
-    if not agents:
-        raise Mas2jError(f"{p}: the MAS declares no agents")
-    return MasDecl(mas_name, p, tuple(agents), env, tuple(env_args), tuple(paths))
-
-
-def _skip_location(toks: list[tuple[str, str, int]], i: int) -> int:
-    if i < len(toks) and toks[i][1] == "at":
-        i += 1
-        if i < len(toks) and toks[i][0] == "str":
-            i += 1
-    return i
-
-
-def _agent(toks: list[tuple[str, str, int]], i: int, fail: object) -> tuple[AgentDecl, int]:
-    kind, name, _ = toks[i]
-    if kind != "id":
-        raise fail(f"expected an agent name, found '{name}'")  # type: ignore[operator]
-    i += 1
-    source: str | None = None
-    count = 1
-    options: list[tuple[str, str]] = []
-    java: list[tuple[str, str]] = []
-    while i < len(toks) and toks[i][1] != ";":
-        kind, word, _ = toks[i]
-        if kind == "id" and word in _JAVA:
-            java.append((word, toks[i + 1][1] if i + 1 < len(toks) else ""))
-            i += 2
-            if i < len(toks) and toks[i][1] == "(":
-                while i < len(toks) and toks[i][1] != ")":
-                    i += 1
-                i += 1
-        elif word == "[":
-            i += 1
-            while i < len(toks) and toks[i][1] != "]":
-                key = toks[i][1]
-                if i + 2 < len(toks) and toks[i + 1][1] == "=":
-                    value = toks[i + 2][1]
-                    options.append((key, value[1:-1] if value.startswith('"') else value))
-                    i += 3
-                else:
-                    i += 1
-                if i < len(toks) and toks[i][1] == ",":
-                    i += 1
-            i += 1
-        elif word == "#":
-            if i + 1 >= len(toks) or toks[i + 1][0] != "num":
-                raise fail("expected a number after '#'")  # type: ignore[operator]
-            count = int(toks[i + 1][1])
-            i += 2
-        elif word == "at":
-            i = _skip_location(toks, i)
-        elif kind == "id" and source is None:
-            source = word
-            i += 1
-        elif kind == "str" and source is None:
-            source = word[1:-1]
-            i += 1
-        else:
-            i += 1
-    if i < len(toks) and toks[i][1] == ";":
-        i += 1
-    return AgentDecl(name, source, count, tuple(options), tuple(java)), i
+    return _Parser(p, text).mas()

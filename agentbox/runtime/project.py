@@ -34,14 +34,23 @@ class Project:
     description: str
 
 
-def _agent(path: Path, name: str, selection: Selection | None, include: list[str], beliefs: str | None = None, goals: str | None = None) -> Agent:
+def _agent(
+    path: Path,
+    name: str,
+    selection: Selection | None,
+    include: list[str],
+    beliefs: str | None = None,
+    goals: str | None = None,
+) -> Agent:
     program = parse_file(path, include)
     extra_beliefs = _literals(beliefs, path) if beliefs else []
     extra_goals = _literals(goals, path) if goals else []
-    return Agent(load_agent(program, name, extra_beliefs=extra_beliefs, extra_goals=extra_goals), selection)
+    return Agent(
+        load_agent(program, name, extra_beliefs=extra_beliefs, extra_goals=extra_goals), selection
+    )
 
 
-def _literals(text: str, where: Path) -> list:  # type: ignore[type-arg]
+def _literals(text: str, where: Path) -> list:
     from agentbox.lang.ast import ListTerm, Struct
     from agentbox.lang.parser import parse_term
 
@@ -73,7 +82,9 @@ def load_project(
         name, _, file = t.rpartition("=") if "=" in t else ("", "", t)
         path = Path(file)
         if path.is_dir():
-            raise ProjectError(f"{path} is a folder but not a model (no model.py): give .asl files instead")
+            raise ProjectError(
+                f"{path} is a folder but not a model (no model.py): give .asl files instead"
+            )
         if path.suffix == ".mas2j":
             raise ProjectError("a .mas2j project is run on its own, without other targets")
         if not path.is_file():
@@ -94,7 +105,9 @@ def _environment(spec: str | None, args: tuple[str, ...] = ()) -> Environment:
         raise ProjectError(str(e)) from None
 
 
-def _from_mas2j(path: Path, env_spec: str | None, selection: Selection | None, include: list[str]) -> Project:
+def _from_mas2j(
+    path: Path, env_spec: str | None, selection: Selection | None, include: list[str]
+) -> Project:
     if not path.is_file():
         raise ProjectError(f"{path}: no such file")
     try:
@@ -105,17 +118,22 @@ def _from_mas2j(path: Path, env_spec: str | None, selection: Selection | None, i
     for decl in mas.agents:
         if decl.java_classes:
             kinds = ", ".join(f"{k} {v}" for k, v in decl.java_classes)
-            raise ProjectError(f"{path}: agent {decl.name} uses Java classes ({kinds}), which agentbox cannot run")
+            raise ProjectError(
+                f"{path}: agent {decl.name} uses Java classes ({kinds}), which agentbox cannot run"
+            )
         source = mas.source_file(decl)
         if not source.is_file():
             raise ProjectError(f"{path}: the source of agent {decl.name} was not found ({source})")
         search = [*include, *(str(mas.path.parent / sp) for sp in mas.source_paths)]
         for name in decl.names():
-            agents.append(_agent(source, name, selection, search, decl.option("beliefs"), decl.option("goals")))
+            agents.append(
+                _agent(
+                    source, name, selection, search, decl.option("beliefs"), decl.option("goals")
+                )
+            )
     if env_spec is None and mas.environment is not None:
         raise ProjectError(
             f"{path}: the environment {mas.environment} is a Java class; give an environment with "
             "--env (none, accept, module:Class or file.py:Class)"
         )
     return Project(agents, _environment(env_spec), f"MAS {mas.name}")
-

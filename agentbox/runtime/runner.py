@@ -3,9 +3,16 @@
 Synchronous (the default), one round at a time: the environment updates; then each agent in
 turn (in the order they were declared) perceives, reads the messages delivered to it, runs one
 reasoning cycle and acts — its actions are executed at once and their results reach it at its
-next cycle; messages sent in a round are delivered at the next. The run ends when every agent
-is idle and the environment has nothing more to happen, when an agent runs ``.stopMAS``, or
-after ``max_cycles`` rounds.
+next cycle; messages sent in a round are delivered at the start of the next. The run ends when
+every agent is idle and the environment has nothing more to happen, when an agent runs
+``.stopMAS``, or after ``max_cycles`` rounds.
+
+Time: the runner keeps one clock for all the agents (in milliseconds). It is logical by
+default: each round takes 1 ms, and when nothing is left to do in the whole system but
+intentions waiting for a deadline (``.wait``, a question's timeout), it jumps to the earliest
+deadline — so waits cost no rounds and wake in deadline order across agents. With
+``realtime`` it is the wall time since the run started, and the runner sleeps until the next
+deadline instead of jumping.
 
 Asynchronous: the environment runs in its own thread at its own rate and publishes, each time,
 a snapshot of every agent's percepts; agents take the latest snapshot at the start of each
@@ -26,7 +33,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any, TextIO
 
-from agentbox.lang.ast import Struct
+from agentbox.lang.ast import Struct, Term
 from agentbox.lang.printer import format_term, print_trigger
 from agentbox.runtime.agent import Agent
 from agentbox.runtime.environment import Environment, EnvironmentError, NoEnvironment
@@ -85,12 +92,21 @@ class Runner:
         self.out = out if out is not None else sys.stdout
         self.err = err if err is not None else sys.stderr
         self.by_name = {a.name: a for a in self.agents}
+        # the agents know each other: a .send to any other name fails (receiver_not_found)
+        names = frozenset(self.by_name)  # one set, shared
+        for a in self.agents:
+            a.set_agents(names)
+        # messages delivered, to be read at the receiver's next cycle; sent this round
         self.inbox: dict[str, list[Message]] = defaultdict(list)
+        self._outbox: dict[str, list[Message]] = defaultdict(list)
         self.feedback: dict[str, list[tuple[int, bool, str]]] = defaultdict(list)
         self.observers: list[Observer] = []
         self.errors = 0
         self._start = time.monotonic()
         self._steps = 0
+        # the system's clock (ms): the time of the current round
+        self.clock = max((a._step.clock for a in self.agents), default=0)
+        self._tick = min((a._step.config.tick for a in self.agents), default=1)
 
     # ---- environment calls (user code: every exception is reported, not raised) -------------
 
@@ -99,7 +115,9 @@ class Runner:
             return fn(*args)
         except Exception as e:
             shown = ", ".join(format_term(a) if isinstance(a, Struct) else str(a) for a in args)
-            raise EnvironmentError(f"the environment failed in {what}({shown}): {type(e).__name__}: {e}") from None
+            raise EnvironmentError(
+                f"the environment failed in {what}({shown}): {type(e).__name__}: {e}"
+            ) from None
 
     def _percepts(self, agent: Agent) -> list[Struct] | None:
         env = self.env
@@ -109,7 +127,10 @@ class Runner:
         percepts = list(got)
         for p in percepts:
             if not isinstance(p, Struct) or not p.ground:
-                raise EnvironmentError(f"the environment gave {agent.name} a percept that is not a ground literal: {p!r}")
+                shown = format_term(p) if isinstance(p, Term) else repr(p)
+                raise EnvironmentError(
+                    f"the environment gave {agent.name} a percept that is not a ground literal: {shown}"
+                )
         return percepts
 
     def _execute(self, agent: Agent, action: Struct) -> bool:
@@ -119,13 +140,13 @@ class Runner:
 
     def _cycle(self, agent: Agent, percepts: list[Struct] | None) -> Step:
         options = self.options
-        if options.realtime:
-            agent._step.clock = int((time.monotonic() - self._start) * 1000) - agent._step.config.tick
+        working = agent._step
+        working.clock = self.clock - working.config.tick  # the cycle adds its tick
         messages = self.inbox.pop(agent.name, ()) if self.inbox else ()
         feedback = self.feedback.pop(agent.name, ()) if self.feedback else ()
         tracing = options.trace is not None
-        before = set(agent._step.beliefs.percepts()) if tracing else None
-        step = agent.advance(percepts, messages, feedback)
+        before = set(working.beliefs.percepts()) if tracing else None
+        step = agent.advance(percepts, messages, feedback, jump_clock=False)
         name = agent.name
         if step.outputs:
             write = self.out.write
@@ -139,7 +160,13 @@ class Runner:
                 if f.dropped:
                     self.errors += 1
                     where = f" ({f.location})" if f.location else ""
-                    self.err.write(f"[{name}] {f.message}{where}; no failure plan for {f.trigger}: intention dropped\n")
+                    self.err.write(
+                        f"[{name}] {f.message}{where}; no failure plan for {f.trigger}: intention dropped\n"
+                    )
+                elif f.context is not None:
+                    self.err.write(
+                        f"[{name}] {f.message} (plan {f.context} at {f.location}): not applicable to {f.trigger}\n"
+                    )
         if step.sent:
             for m in step.sent:
                 self._deliver(agent, m)
@@ -192,15 +219,66 @@ class Runner:
         self.err.write(f"[{agent.name}] " + "; ".join(parts) + "\n")
 
     def _deliver(self, sender: Agent, m: Message) -> None:
+        """Queue a message sent this round; :meth:`_post` delivers it when the round is over."""
         if m.receiver == "*":
             for a in self.agents:
                 if a.name != sender.name:
-                    self.inbox[a.name].append(Message(m.sender, a.name, m.ilf, m.content, m.msg_id, m.in_reply_to))
+                    self._outbox[a.name].append(
+                        Message(m.sender, a.name, m.ilf, m.content, m.msg_id, m.in_reply_to)
+                    )
             return
-        if m.receiver not in self.by_name:
+        if m.receiver not in self.by_name:  # .send checks first; an agent may not know them
             self.err.write(f"[{sender.name}] .send: there is no agent called {m.receiver}\n")
             return
-        self.inbox[m.receiver].append(m)
+        self._outbox[m.receiver].append(m)
+
+    def _post(self) -> None:
+        """The end of a round: the messages sent in it reach their receivers' mailboxes."""
+        if self._outbox:
+            for name, messages in self._outbox.items():
+                self.inbox[name].extend(messages)
+            self._outbox.clear()
+
+    # ---- time ----------------------------------------------------------------------------
+
+    def _quiet(self) -> bool:
+        """Nothing can happen in the system before some deadline: no events, running
+        intentions, messages or action results anywhere."""
+        if self.inbox or self._outbox or any(self.feedback.values()):
+            return False
+        for a in self.agents:
+            s = a._step
+            if s.events or s.running or s.mailbox or s.feedback or s.pending:
+                return False
+        return True
+
+    def _next_deadline(self) -> int | None:
+        """The earliest deadline of the agents' waiting intentions (None: there is none)."""
+        deadlines = [w.until for a in self.agents for w in a._step.waiting if w.until > 0]
+        return min(deadlines) if deadlines else None
+
+    def _wall(self) -> int:
+        return int((time.monotonic() - self._start) * 1000)
+
+    def _advance_clock(self, perceivable: bool) -> None:
+        """The time of the round that starts: a tick later (logical clock), or the wall time;
+        when the system is quiet, the earliest deadline — jumped to, or slept until."""
+        if self.options.realtime:
+            now = self._wall()
+            if self._quiet():
+                deadline = self._next_deadline()
+                if deadline is not None and deadline > now:
+                    pause = (deadline - now) / 1000
+                    # an environment with percepts keeps updating meanwhile
+                    time.sleep(min(pause, self.options.period) if perceivable else pause)
+                    now = self._wall()
+            self.clock = max(self.clock, now)
+            return
+        self.clock += self._tick
+        if self._quiet():
+            deadline = self._next_deadline()
+            if deadline is not None and deadline > self.clock:
+                self.clock = deadline
 
     # ---- synchronous -----------------------------------------------------------------------
 
@@ -213,6 +291,7 @@ class Runner:
         try:
             if reset is not None:
                 self._env("reset", reset, self.options.seed)
+            self._start = time.monotonic()
             return self._run_sync()
         except EnvironmentError as e:
             return RunResult(0, "environment-error", self.errors, [str(e)])
@@ -232,22 +311,35 @@ class Runner:
                 return RunResult(rounds, "max-cycles", self.errors)
             if update is not None:
                 self._env("update", update)
+            self._advance_clock(perceivable)
             stop = False
             busy = False
             for agent in agents:
                 s = agent._step
-                if not perceivable and not (
-                    s.events or s.running or s.pending or s.waiting or s.mailbox or s.feedback
-                ) and agent.name not in self.inbox and agent.name not in self.feedback:
+                if (
+                    not perceivable
+                    and not (
+                        s.events or s.running or s.pending or s.waiting or s.mailbox or s.feedback
+                    )
+                    and agent.name not in self.inbox
+                    and agent.name not in self.feedback
+                ):
                     continue
                 step = self._cycle(agent, self._percepts(agent) if perceivable else None)
                 if step.actions:
                     fb = self.feedback[agent.name]
                     for a in step.actions:
                         ok = self._execute(agent, a)
-                        fb.append((agent.pending_action_id(a), ok, "" if ok else "the environment failed the action"))
+                        fb.append(
+                            (
+                                agent.pending_action_id(a),
+                                ok,
+                                "" if ok else "the environment failed the action",
+                            )
+                        )
                 stop = stop or step.stopped
                 busy = busy or bool(s.events or s.running or s.mailbox)
+            self._post()
             rounds += 1
             if stop:
                 return RunResult(rounds, "stopMAS", self.errors)
@@ -257,7 +349,14 @@ class Runner:
             if env_done and all(a.idle for a in agents):
                 return RunResult(rounds, "idle", self.errors)
             if env_done and not perceivable and not any(a.runnable for a in agents):
-                return RunResult(rounds, "waiting", self.errors, ["every agent is waiting (.wait, .suspend or an answer) and nothing else can happen"])
+                return RunResult(
+                    rounds,
+                    "waiting",
+                    self.errors,
+                    [
+                        "every agent is waiting (.wait, .suspend or an answer) and nothing else can happen"
+                    ],
+                )
 
     # ---- asynchronous ----------------------------------------------------------------------
 
@@ -294,7 +393,9 @@ class Runner:
                     for name, aid, action in todo:
                         ok = bool(env.execute(name, action))
                         with lock:
-                            results[name].append((aid, ok, "" if ok else "the environment failed the action"))
+                            results[name].append(
+                                (aid, ok, "" if ok else "the environment failed the action")
+                            )
                     if update is not None:
                         update()
                     publish()
@@ -308,6 +409,7 @@ class Runner:
         thread = threading.Thread(target=environment_thread, name="environment", daemon=True)
         thread.start()
         ready.wait()
+        self._start = time.monotonic()
         limit = self.options.max_cycles
         rounds = 0
         idle_since: float | None = None
@@ -315,6 +417,7 @@ class Runner:
             while not stop.is_set():
                 if limit is not None and rounds >= limit:
                     return RunResult(rounds, "max-cycles", self.errors)
+                self._advance_clock(perceivable)
                 for agent in self.agents:
                     with lock:
                         fb = results.pop(agent.name, [])
@@ -326,6 +429,7 @@ class Runner:
                         with lock:
                             for a in t.actions:
                                 actions.append((agent.name, agent.pending_action_id(a), a))
+                self._post()
                 rounds += 1
                 if any(a.stopped for a in self.agents):
                     return RunResult(rounds, "stopMAS", self.errors)

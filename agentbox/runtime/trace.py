@@ -120,7 +120,13 @@ def step_record(
         ],
         "outputs": list(t.outputs),
         "failures": [
-            {"error": f.kind, "message": f.message, "location": f.location, "goal": f.trigger, "dropped": f.dropped}
+            {
+                "error": f.kind,
+                "message": f.message,
+                "location": f.location,
+                "goal": f.trigger,
+                "dropped": f.dropped,
+            }
             for f in t.failures
         ],
     }

@@ -120,7 +120,7 @@ class BeliefBase:
         found = e.items.get(lit.args)
         if found is None or type(found[1]) is not Struct:
             return None
-        return found[1]  # type: ignore[return-value]
+        return found[1]
 
     def candidates(self, lit: Struct, first: Term | None) -> Iterator[Struct | Rule]:
         """Beliefs and rules that may answer a query for ``lit``, in the base's order.
@@ -144,7 +144,9 @@ class BeliefBase:
         items.sort(key=_seq)
         return (item for _, item in items)
 
-    def predicate(self, functor: str, arity: int, negated: bool = False, ns: Term | None = None) -> tuple[Struct | Rule, ...]:
+    def predicate(
+        self, functor: str, arity: int, negated: bool = False, ns: Term | None = None
+    ) -> tuple[Struct | Rule, ...]:
         """All beliefs and rules of one predicate, in order."""
         e = self._entries.get((functor, arity, negated, ns))
         return e.order() if e is not None else ()
@@ -192,9 +194,7 @@ class BeliefBase:
                     return self, None
                 merged = old.with_annots(sorted_annots((*old.annots, *new_annots)))
                 items = e.items.set(key, (seq, merged))
-                if SOURCE_PERCEPT in lit.annots:
-                    percepts = percepts.set((pk, key), merged)
-                elif (pk, key) in percepts:
+                if SOURCE_PERCEPT in lit.annots or (pk, key) in percepts:
                     percepts = percepts.set((pk, key), merged)
                 entry = _Entry(items, e.by_first, e.loose)
                 return BeliefBase(self._entries.set(pk, entry), percepts, self._seq), lit
@@ -236,9 +236,11 @@ class BeliefBase:
             return self, None
         key = lit.args
         found = e.items.get(key)
-        if found is None or type(found[1]) is not Struct:
+        if found is None:
             return self, None
         seq, old = found
+        if type(old) is not Struct:
+            return self, None
         if not all(a in old.annots for a in lit.annots):
             return self, None
         remaining = tuple(a for a in old.annots if a not in lit.annots)
@@ -277,7 +279,9 @@ class BeliefBase:
         entry = _Entry(items, e.by_first, e.loose.delete(key))
         return BeliefBase(self._entries.set(pk, entry), self._percepts, self._seq)
 
-    def abolish(self, functor: str, arity: int, negated: bool = False, ns: Term | None = None) -> BeliefBase:
+    def abolish(
+        self, functor: str, arity: int, negated: bool = False, ns: Term | None = None
+    ) -> BeliefBase:
         """The base without any belief or rule of that predicate."""
         pk = (functor, arity, negated, ns)
         e = self._entries.get(pk)
@@ -302,5 +306,8 @@ class BeliefBase:
     def __repr__(self) -> str:
         from agentbox.lang.printer import format_term
 
-        shown = [format_term(b) if isinstance(b, Struct) else format_term(b.head) + " :- ..." for b in self]
+        shown = [
+            format_term(b) if isinstance(b, Struct) else format_term(b.head) + " :- ..."
+            for b in self
+        ]
         return f"BeliefBase({', '.join(shown)})"

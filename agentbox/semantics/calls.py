@@ -5,12 +5,14 @@ belief base and a few operations on the agent (output text, suspend the intentio
 intentions, send messages...). It returns True (go on with ``call.subst``), False (the action
 fails: the goal fails with ``error(ia_failed)``), or an iterator of substitutions (the first is
 taken; none is a failure). Internal actions that only answer questions (``.member``) are
-written once as query functions and serve in contexts, rules and bodies alike.
+written once as query functions and serve in contexts, rules and bodies alike; an internal
+action with effects used in a context or a rule gets a :func:`query_call`, without an
+intention.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from typing import TYPE_CHECKING, Any
 
 from agentbox.lang.ast import CodeTerm, Deed, DeedKind, Plan, Struct, Term
@@ -23,24 +25,42 @@ if TYPE_CHECKING:
     from agentbox.semantics.logic import Query
     from agentbox.semantics.step import Step
 
-__all__ = ["Call", "plan_term_change", "run_internal_action"]
+__all__ = ["BodyAction", "Call", "plan_term_change", "query_call", "run_internal_action"]
+
+# An internal action with effects: True (go on), False/None (it failed) or answers.
+BodyAction = Callable[["Call"], "bool | Iterator[Subst] | None"]
+
+# the intention of a call from a context or a rule: there is none
+_NO_INTENTION = Intention(-1, ())
 
 
 class Call:
-    """One call of an internal action from a plan body."""
+    """One call of an internal action from a plan body (or, with :func:`query_call`, from a
+    context or a rule: then ``intention`` is empty and ``im`` and ``deed`` are None)."""
 
     __slots__ = ("args", "deed", "done", "im", "intention", "raw", "step", "subst", "suspended")
 
-    def __init__(self, step: Step, intention: Intention, im: IM, deed: Deed) -> None:
+    def __init__(
+        self,
+        step: Step,
+        intention: Intention,
+        im: IM | None,
+        deed: Deed | None,
+        raw: tuple[Term, ...] = (),
+        subst: Subst | None = None,
+    ) -> None:
         self.step = step
         self.intention = intention
         self.im = im
         self.deed = deed
-        term = deed.term
-        self.raw: tuple[Term, ...] = term.args if isinstance(term, Struct) else ()
+        if deed is not None:
+            term = deed.term
+            raw = term.args if isinstance(term, Struct) else ()
+        self.raw: tuple[Term, ...] = raw
+        s: Subst = im.subst if im is not None else (subst if subst is not None else {})
         q = step.query
-        self.args = tuple(resolve(a, im.subst, q) for a in self.raw)
-        self.subst: Subst = im.subst
+        self.args = tuple(resolve(a, s, q) for a in raw)
+        self.subst: Subst = s
         self.suspended: Waiting | None = None
         # set when the action took care of the current intention itself (dropped it, ...)
         self.done = False
@@ -93,7 +113,14 @@ class Call:
 
     def suspend(self, reason: str, until: int = 0, key: Any = None) -> None:
         """Set the calling intention aside (past this action when ``reason`` is ``wait``)."""
-        self.suspended = Waiting(self.intention.replace_top(self.im.with_body(self.im.body, self.subst)), reason, until, key)
+        im = self.im
+        if im is None:
+            raise ReasoningError(
+                "ia_failed", "only an internal action in a plan body can suspend its intention"
+            )
+        self.suspended = Waiting(
+            self.intention.replace_top(im.with_body(im.body, self.subst)), reason, until, key
+        )
 
     def fail(self, kind: str, message: str) -> ReasoningError:
         return ReasoningError(kind, message)
@@ -113,10 +140,16 @@ def run_internal_action(step: Step, i: Intention, im: IM, d: Deed) -> None:
             raise ReasoningError("unknown_internal_action", f"there is no internal action {name}")
         answer = next(iter(query_fn(term.args, im.subst, step.query)), None)
         if answer is None:
-            raise ReasoningError("ia_failed", f"{_show(resolve(term, im.subst, step.query))} failed")
+            raise ReasoningError(
+                "ia_failed", f"{_show(resolve(term, im.subst, step.query))} failed"
+            )
         from agentbox.semantics.rules import settle
 
-        _continue(step, i, im.with_body(im.body.next if im.body else None, settle(im.plan, answer, step.query)))
+        _continue(
+            step,
+            i,
+            im.with_body(im.body.next if im.body else None, settle(im.plan, answer, step.query)),
+        )
         return
     call = Call(step, i, im, d)
     result = action(call)
@@ -125,7 +158,9 @@ def run_internal_action(step: Step, i: Intention, im: IM, d: Deed) -> None:
     if result is not True:
         answer = next(iter(result), None)
         if answer is None:
-            raise ReasoningError("ia_failed", f"{_show(resolve(term, im.subst, step.query))} failed")
+            raise ReasoningError(
+                "ia_failed", f"{_show(resolve(term, im.subst, step.query))} failed"
+            )
         call.subst = answer
     if call.done:
         return
@@ -134,7 +169,32 @@ def run_internal_action(step: Step, i: Intention, im: IM, d: Deed) -> None:
         return
     from agentbox.semantics.rules import settle
 
-    _continue(step, i, im.with_body(im.body.next if im.body else None, settle(im.plan, call.subst, step.query)))
+    _continue(
+        step,
+        i,
+        im.with_body(im.body.next if im.body else None, settle(im.plan, call.subst, step.query)),
+    )
+
+
+def query_call(step: Step, action: BodyAction, lit: Struct, s: Subst) -> Iterator[Subst]:
+    """The answers of the internal action with effects ``lit`` used in a context or a rule
+    (Jason runs any internal action there): True gives ``s`` with the call's bindings, an
+    iterator all its answers. Those that suspend or change the current intention
+    (``registry.NOT_IN_CONTEXT``) are an error, as Jason rejects them in contexts."""
+    from agentbox.semantics.stdlib.registry import NOT_IN_CONTEXT
+
+    name = lit.functor
+    if name in NOT_IN_CONTEXT:
+        raise ReasoningError(
+            "ia_failed", f"the internal action {name} cannot be used in a plan context or a rule"
+        )
+    call = Call(step, _NO_INTENTION, None, None, lit.args, s)
+    result = action(call)
+    if result is None or result is False:
+        return iter(())
+    if result is True:
+        return iter((call.subst,))
+    return result
 
 
 def plan_term_change(step: Step, i: Intention, im: IM, d: Deed, term: CodeTerm) -> None:
@@ -144,8 +204,15 @@ def plan_term_change(step: Step, i: Intention, im: IM, d: Deed, term: CodeTerm) 
 
     code = term.code
     if not isinstance(code, Plan):
-        raise ReasoningError("body_var_not_literal", "only a plan can be added or removed with + or -")
-    if d.kind in (DeedKind.ADD_BEL, DeedKind.ADD_BEL_BEGIN, DeedKind.ADD_BEL_END, DeedKind.ADD_BEL_NEW_FOCUS):
+        raise ReasoningError(
+            "body_var_not_literal", "only a plan can be added or removed with + or -"
+        )
+    if d.kind in (
+        DeedKind.ADD_BEL,
+        DeedKind.ADD_BEL_BEGIN,
+        DeedKind.ADD_BEL_END,
+        DeedKind.ADD_BEL_NEW_FOCUS,
+    ):
         step.plans = step.plans.add(code, at_end=d.kind is not DeedKind.ADD_BEL_BEGIN)
     elif isinstance(code.label, str):
         step.plans = step.plans.remove(code.label)

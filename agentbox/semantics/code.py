@@ -6,7 +6,21 @@ from __future__ import annotations
 from collections.abc import Callable, Iterator
 from typing import TYPE_CHECKING
 
-from agentbox.lang.ast import Body, CodeTerm, Deed, For, Fork, Formula, If, Plan, Rule, Struct, Term, Trigger, While
+from agentbox.lang.ast import (
+    Body,
+    CodeTerm,
+    Deed,
+    For,
+    Fork,
+    Formula,
+    If,
+    Plan,
+    Rule,
+    Struct,
+    Term,
+    Trigger,
+    While,
+)
 
 if TYPE_CHECKING:
     from agentbox.semantics.terms import Evaluator, Subst
@@ -43,7 +57,9 @@ def map_code(t: CodeTerm, fn: TermMap) -> CodeTerm:
         return CodeTerm(_trigger(code, fn), t.loc)
     if isinstance(code, Rule):
         head = fn(code.head)
-        return CodeTerm(Rule(head if isinstance(head, Struct) else code.head, fn(code.body), code.loc), t.loc)
+        return CodeTerm(
+            Rule(head if isinstance(head, Struct) else code.head, fn(code.body), code.loc), t.loc
+        )
     return CodeTerm(_body(code, fn), t.loc)
 
 

@@ -19,7 +19,14 @@ from agentbox.lang.ast import ArithOp, BinOp, Number, RelExpr, RelOp, Struct, Te
 from agentbox.semantics.logic import Query, compare, solve
 from agentbox.semantics.terms import Subst, resolve, unify
 
-__all__ = ["Builder", "ContextTest", "Matcher", "compile_builder", "compile_context", "compile_match"]
+__all__ = [
+    "Builder",
+    "ContextTest",
+    "Matcher",
+    "compile_builder",
+    "compile_context",
+    "compile_match",
+]
 
 Matcher = Callable[[Term, Query], "Subst | None"]
 ContextTest = Callable[[Subst, Query], "Subst | None"]
@@ -33,9 +40,9 @@ def compile_match(pattern: Term) -> Matcher:
         p: Struct = pattern
         names: list[str | None] = []
         for a in p.args:
-            if type(a) is not Var or a.annots or a.negated or a.ns is not None:  # type: ignore[attr-defined]
+            if type(a) is not Var or a.annots or a.negated or a.ns is not None:
                 break
-            name = a.name  # type: ignore[attr-defined]
+            name = a.name
             if name[0] == "_":
                 names.append(None)
             elif name in names:
@@ -43,34 +50,37 @@ def compile_match(pattern: Term) -> Matcher:
             else:
                 names.append(name)
         else:
-            negated = p.negated
-            arity = len(p.args)
-            keep = tuple((i, n) for i, n in enumerate(names) if n is not None)
-            if len(keep) == 1 and arity == 1:
-                only = keep[0][1]
-
-                def match_one(lit: Term, q: Query) -> Subst | None:
-                    if type(lit) is not Struct or lit.negated is not negated or lit.ns is not None:  # type: ignore[attr-defined]
-                        return None
-                    args = lit.args  # type: ignore[attr-defined]
-                    return {only: args[0]} if len(args) == 1 else None
-
-                return match_one
-
-            def match_vars(lit: Term, q: Query) -> Subst | None:
-                if type(lit) is not Struct or lit.negated is not negated or lit.ns is not None:  # type: ignore[attr-defined]
-                    return None
-                args = lit.args  # type: ignore[attr-defined]
-                if len(args) != arity:
-                    return None
-                return {n: args[i] for i, n in keep}
-
-            return match_vars
+            return _match_vars(names, p.negated, len(p.args))
 
     def match_general(lit: Term, q: Query) -> Subst | None:
         return unify(pattern, lit, {}, q)
 
     return match_general
+
+
+def _match_vars(names: list[str | None], negated: bool, arity: int) -> Matcher:
+    """The matcher of a trigger whose arguments are distinct variables (None: anonymous)."""
+    keep = tuple((i, n) for i, n in enumerate(names) if n is not None)
+    if len(keep) == 1 and arity == 1:
+        only = keep[0][1]
+
+        def match_one(lit: Term, q: Query) -> Subst | None:
+            if type(lit) is not Struct or lit.negated is not negated or lit.ns is not None:
+                return None
+            args = lit.args
+            return {only: args[0]} if len(args) == 1 else None
+
+        return match_one
+
+    def match_vars(lit: Term, q: Query) -> Subst | None:
+        if type(lit) is not Struct or lit.negated is not negated or lit.ns is not None:
+            return None
+        args = lit.args
+        if len(args) != arity:
+            return None
+        return {n: args[i] for i, n in keep}
+
+    return match_vars
 
 
 _COMPARE: dict[RelOp, Callable[[Any, Any], bool]] = {
@@ -95,7 +105,7 @@ def compile_context(context: Term | None) -> ContextTest:
             def var_vs_number(s: Subst, q: Query) -> Subst | None:
                 v = s.get(name)
                 if type(v) is Number:
-                    return s if cmp(v.value, k) else None  # type: ignore[attr-defined]
+                    return s if cmp(v.value, k) else None
                 return s if compare(r.op, resolve(left, s, q), right) else None
 
             return var_vs_number
@@ -119,10 +129,10 @@ def compile_builder(t: Term, annots: tuple[Term, ...] = ()) -> Builder:
     """A function instantiating ``t`` under a substitution, as ``resolve`` does; ``annots``
     (for a structure written without annotations) are attached to the result."""
     if annots:
-        if type(t) is not Struct or t.annots:  # type: ignore[attr-defined]
+        if type(t) is not Struct or t.annots:
             raise ValueError("annotations can only be attached to a structure without any")
         if t.inert:
-            built = Struct(t.functor, t.args, annots, t.negated, t.ns, t.loc)  # type: ignore[attr-defined]
+            built = Struct(t.functor, t.args, annots, t.negated, t.ns, t.loc)
             return lambda s, q: built
     if t.inert:
         return lambda s, q: t
@@ -147,7 +157,7 @@ def compile_builder(t: Term, annots: tuple[Term, ...] = ()) -> Builder:
         def arith(s: Subst, q: Query) -> Term:
             x, y = left(s, q), right(s, q)
             if type(x) is Number and type(y) is Number:
-                return Number(fn(x.value, y.value))  # type: ignore[attr-defined]
+                return Number(fn(x.value, y.value))
             return resolve(t, s, q)
 
         return arith
@@ -165,6 +175,6 @@ def compile_builder(t: Term, annots: tuple[Term, ...] = ()) -> Builder:
 
 
 def _with(t: Term, annots: tuple[Term, ...]) -> Term:
-    if type(t) is Struct and not t.annots:  # type: ignore[attr-defined]
-        return Struct(t.functor, t.args, annots, t.negated, t.ns, t.loc)  # type: ignore[attr-defined]
+    if type(t) is Struct and not t.annots:
+        return Struct(t.functor, t.args, annots, t.negated, t.ns, t.loc)
     return t

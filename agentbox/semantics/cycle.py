@@ -47,15 +47,18 @@ def cycle(
     percepts: Iterable[Struct] | None = None,
     messages: Sequence[Message] = (),
     feedback: Iterable[tuple[int, bool, str]] = (),
+    *,
+    jump_clock: bool = True,
 ) -> list[tuple[Transition, AgentState]]:
     """Every successor of ``state`` after one reasoning cycle.
 
     ``percepts``: the environment's current percepts (None: do not perceive this cycle);
     ``messages``: newly delivered messages; ``feedback``: results ``(action id, succeeded,
-    reason)`` of actions the state had sent.
+    reason)`` of actions the state had sent; ``jump_clock``: see :func:`reason`.
     """
     step = Step.start(state, tuple(feedback))
-    return [(s.transition(), s.state()) for s in reason(step, selection, percepts, messages)]
+    steps = reason(step, selection, percepts, messages, jump_clock=jump_clock)
+    return [(s.transition(), s.state()) for s in steps]
 
 
 def run_cycle(
@@ -64,9 +67,11 @@ def run_cycle(
     percepts: Iterable[Struct] | None = None,
     messages: Sequence[Message] = (),
     feedback: Iterable[tuple[int, bool, str]] = (),
+    *,
+    jump_clock: bool = True,
 ) -> tuple[Transition, AgentState]:
     """The successor under a deterministic selection."""
-    (only,) = cycle(state, selection, percepts, messages, feedback)
+    (only,) = cycle(state, selection, percepts, messages, feedback, jump_clock=jump_clock)
     return only
 
 
@@ -75,18 +80,21 @@ def reason(
     selection: Selection,
     percepts: Iterable[Struct] | None = None,
     messages: Sequence[Message] = (),
+    *,
+    jump_clock: bool = True,
 ) -> list[Step]:
     """One reasoning cycle on a working step: the finished steps, one per choice.
 
     With a deterministic selection the result is ``[step]`` itself, so a runner can keep one
     working step for a whole run (:meth:`Step.next_cycle` between cycles) and build states
-    only when it needs them.
+    only when it needs them. ``jump_clock=False``: the clock does not jump to the next
+    deadline when only waiting intentions are left (the caller keeps the time).
     """
     step.clock += step.config.tick
-    if step.waiting:
-        start_cycle(step)
-    if messages:
+    if messages:  # before the clock may jump: a delivered answer is not past its timeout
         step.mailbox += tuple(messages)
+    if step.waiting:
+        start_cycle(step, jump_clock)
     if percepts is not None:
         perceive(step, percepts)
     if step.mailbox:

@@ -18,9 +18,7 @@ from collections.abc import Callable, Iterator
 from typing import TYPE_CHECKING, Any
 
 from agentbox.lang.ast import (
-    FALSE,
     NIL,
-    TRUE,
     And,
     BinOp,
     ListTerm,
@@ -56,7 +54,15 @@ class Query:
     """What a query needs: the beliefs, the internal actions and functions it may call, and a
     counter for renaming rules apart. One is made per reasoning step."""
 
-    __slots__ = ("beliefs", "counter", "depth", "functions_table", "max_depth", "query_actions", "step")
+    __slots__ = (
+        "beliefs",
+        "counter",
+        "depth",
+        "functions_table",
+        "max_depth",
+        "query_actions",
+        "step",
+    )
 
     def __init__(
         self,
@@ -80,6 +86,11 @@ class Query:
         if f is None:
             return None
         return lambda args: f(args, self)
+
+    def takes_unground(self, name: str, arity: int) -> bool:
+        from agentbox.semantics.stdlib.registry import takes_unground
+
+        return takes_unground(self.functions_table.get((name, arity)))
 
     def fresh(self, names: list[str]) -> dict[str, Term]:
         """A renaming of ``names`` apart from every other variable of this query."""
@@ -157,12 +168,24 @@ def _literal(lit: Struct, s: Subst, q: Query) -> Iterator[Subst]:
     if "." in functor:
         qa = q.query_actions.get(functor)
         if qa is None:
-            raise ReasoningError(
-                "unknown_internal_action",
-                f"there is no internal action {functor} usable in a query (context or rule)",
-            )
+            return _body_action(lit, s, q)
         return qa(lit.args, s, q)
     return _beliefs(lit, s, q)
+
+
+def _body_action(lit: Struct, s: Subst, q: Query) -> Iterator[Subst]:
+    """An internal action with effects (``.my_name``, ``.print``...) in a context or a rule:
+    Jason runs any internal action there (see :func:`agentbox.semantics.calls.query_call`)."""
+    step = q.step
+    action = step.config.body_actions.get(lit.functor) if step is not None else None
+    if action is None:
+        raise ReasoningError(
+            "unknown_internal_action",
+            f"there is no internal action {lit.functor} usable in a query (context or rule)",
+        )
+    from agentbox.semantics.calls import query_call
+
+    return query_call(step, action, lit, s)
 
 
 def _beliefs(lit: Struct, s: Subst, q: Query) -> Iterator[Subst]:
@@ -176,7 +199,7 @@ def _beliefs(lit: Struct, s: Subst, q: Query) -> Iterator[Subst]:
     annots_open = bool(lit.annots) and not all(a.ground for a in lit.annots)
     for item in q.beliefs.candidates(lit, first):
         if type(item) is Struct:
-            fact: Struct = item  # type: ignore[assignment]
+            fact: Struct = item
             if not fact.ground:
                 fact = substitute(fact, q.fresh(free_vars(fact)))  # type: ignore[assignment]
             if annots_open and fact.annots:
@@ -283,23 +306,23 @@ def compare(op: RelOp, left: Term, right: Term) -> bool:
 def _univ(left: Term, right: Term, s: Subst, q: Query) -> Iterator[Subst]:
     """``p(a)[x] =.. [p, [a], [x]]``: a literal and its functor, arguments and annotations."""
     if type(left) is Struct:
-        lit: Struct = left  # type: ignore[assignment]
+        lit: Struct = left
         name = ("~" if lit.negated else "") + lit.functor
         as_list = ListTerm((atom(name), ListTerm(lit.args), ListTerm(lit.annots)))
         s1 = unify(as_list, right, s, q)
         if s1 is not None:
             yield s1
         return
-    if type(right) is ListTerm and right.items and right.tail is None:  # type: ignore[attr-defined]
-        items = right.items  # type: ignore[attr-defined]
+    if type(right) is ListTerm and right.items and right.tail is None:
+        items = right.items
         head = items[0]
         if type(head) is Struct and not head.args:
-            name = head.functor  # type: ignore[attr-defined]
+            name = head.functor
             negated = name.startswith("~")
             args = items[1] if len(items) > 1 else NIL
             annots = items[2] if len(items) > 2 else NIL
             if type(args) is ListTerm and type(annots) is ListTerm:
-                built = Struct(name.lstrip("~"), args.items, sorted_annots(annots.items), negated)  # type: ignore[attr-defined]
+                built = Struct(name.lstrip("~"), args.items, sorted_annots(annots.items), negated)
                 s1 = unify(left, built, s, q)
                 if s1 is not None:
                     yield s1
@@ -312,7 +335,6 @@ def _univ(left: Term, right: Term, s: Subst, q: Query) -> Iterator[Subst]:
     from agentbox.lang.printer import format_term
 
     raise ReasoningError(
-        "invalid_univ", f"=.. needs a literal or a list [functor, [args], [annots]]: {format_term(left)} =.. {format_term(right)}"
+        "invalid_univ",
+        f"=.. needs a literal or a list [functor, [args], [annots]]: {format_term(left)} =.. {format_term(right)}",
     )
-
-

@@ -15,21 +15,38 @@ them directly with the same effects:
 | ``untellHow`` | removes the plan with the given label |
 | ``askHow`` | answers ``tellHow`` with the plans relevant to the given trigger |
 
-A reply to a question (``in_reply_to`` set) resumes the intention that asked, binding the
-fourth argument of its ``.send``. One difference: Jason answers ``askOne`` through a test goal,
-so its ``+?c`` plans could answer; agentbox answers from beliefs and rules only.
+A reply to a question asked with a fourth argument resumes the intention that asked, binding
+that argument (a late reply, after the timeout, is ignored); the reply to a question asked
+without one is handled as any other message: a ``tell`` is believed. Anonymous variables of a
+question are answered like named ones (``askOne price(pear,_)`` gets ``price(pear,5)``). One
+difference: Jason answers ``askOne`` through a test goal, so its ``+?c`` plans could answer;
+agentbox answers from beliefs and rules only.
 """
 
 from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from agentbox.lang.ast import CodeTerm, Deed, ListTerm, Plan, String, Struct, Term, Trigger, TriggerOp, TriggerType, atom
+from agentbox.lang.ast import (
+    CodeTerm,
+    Deed,
+    ListTerm,
+    Plan,
+    String,
+    Struct,
+    Term,
+    Trigger,
+    TriggerOp,
+    TriggerType,
+    Var,
+    atom,
+)
 from agentbox.lang.order import sorted_annots
 from agentbox.semantics.beliefs import source
+from agentbox.semantics.errors import ReasoningError
 from agentbox.semantics.logic import solve, solve_first
 from agentbox.semantics.state import Event, Message
-from agentbox.semantics.terms import resolve, unify
+from agentbox.semantics.terms import free_vars, resolve, substitute, unify
 
 if TYPE_CHECKING:
     from agentbox.semantics.step import Step
@@ -37,21 +54,44 @@ if TYPE_CHECKING:
 __all__ = ["PERFORMATIVES", "handle_message", "send"]
 
 PERFORMATIVES = frozenset(
-    {"tell", "untell", "achieve", "unachieve", "askOne", "askAll", "tellHow", "untellHow", "askHow", "signal"}
+    {
+        "tell",
+        "untell",
+        "achieve",
+        "unachieve",
+        "askOne",
+        "askAll",
+        "tellHow",
+        "untellHow",
+        "askHow",
+        "signal",
+    }
 )
 
 
-def send(step: Step, receiver: str, ilf: str, content: Term, in_reply_to: str | None = None) -> str:
-    """Queue a message for delivery; its identifier."""
+# Jason's prefix for the identifier of a question whose asker waits for the reply
+SYNC_ASK = "samid"
+
+
+def send(
+    step: Step,
+    receiver: str,
+    ilf: str,
+    content: Term,
+    in_reply_to: str | None = None,
+    sync: bool = False,
+) -> str:
+    """Queue a message for delivery; its identifier (``samid<n>`` for a question whose asker
+    waits for the answer, ``mid<n>`` otherwise)."""
     step.msg_seq += 1
-    msg_id = f"mid{step.msg_seq}"
+    msg_id = f"{SYNC_ASK if sync else 'mid'}{step.msg_seq}"
     step.sent += (Message(step.config.name, receiver, ilf, content, msg_id, in_reply_to),)
     return msg_id
 
 
 def _with_source(content: Term, sender: str) -> Term:
     if type(content) is Struct:
-        lit: Struct = content  # type: ignore[assignment]
+        lit: Struct = content
         return lit.with_annots(sorted_annots((*lit.annots, source(sender))))
     return content
 
@@ -59,13 +99,16 @@ def _with_source(content: Term, sender: str) -> Term:
 def handle_message(step: Step, msg: Message) -> None:
     """ProcMsg for one message (see the table above)."""
     sender = "self" if msg.sender == step.config.name else msg.sender
-    if msg.in_reply_to is not None:
+    reply_to = msg.in_reply_to
+    if reply_to is not None:
         for idx, w in enumerate(step.waiting):
-            if w.reason == "answer" and w.key == msg.in_reply_to:
+            if w.reason == "answer" and w.key == reply_to:
                 step.waiting = step.waiting[:idx] + step.waiting[idx + 1 :]
                 _resume_asker(step, w.intention, msg, sender)
                 return
-        return  # an answer nobody waits for (any more)
+        if reply_to.startswith(SYNC_ASK):
+            return  # the asker no longer waits (timeout): Jason ignores the reply
+        # the reply to an asynchronous question: an ordinary message
     ilf = msg.ilf
     content = msg.content
     q = step.query
@@ -91,20 +134,32 @@ def handle_message(step: Step, msg: Message) -> None:
         from agentbox.semantics.stdlib.intentions import drop_desire
 
         drop_desire(step, content, None)
-    elif ilf == "askOne":
-        answer = solve_first(content, {}, q)
-        if answer is None:
-            send(step, msg.sender, "untell", content, msg.msg_id)
-        else:
-            send(step, msg.sender, "tell", resolve(content, answer, q), msg.msg_id)
-    elif ilf == "askAll":
-        answers = ListTerm(tuple(resolve(content, a, q) for a in solve(content, {}, q)))
-        send(step, msg.sender, "tell", answers, msg.msg_id)
+    elif ilf == "askOne" or ilf == "askAll":
+        query, back = _named(content)
+        try:
+            if ilf == "askOne":
+                answer = solve_first(query, {}, q)
+                if answer is None:
+                    send(step, msg.sender, "untell", content, msg.msg_id)
+                else:
+                    send(
+                        step,
+                        msg.sender,
+                        "tell",
+                        _unnamed(resolve(query, answer, q), back),
+                        msg.msg_id,
+                    )
+            else:
+                every = tuple(_unnamed(resolve(query, a, q), back) for a in solve(query, {}, q))
+                send(step, msg.sender, "tell", ListTerm(every), msg.msg_id)
+        except ReasoningError as err:
+            # Jason's kqmlError plan: the question is not answered
+            step.outputs += (f"Communication error -- {err.kind}: {err.message}",)
     elif ilf == "tellHow":
         for plan in _plans_in(content):
             step.plans = step.plans.add(plan)
     elif ilf == "untellHow":
-        label = content.value if type(content) is String else getattr(content, "functor", None)  # type: ignore[attr-defined]
+        label = content.value if type(content) is String else getattr(content, "functor", None)
         if isinstance(label, str):
             step.plans = step.plans.remove(label)
     elif ilf == "askHow":
@@ -115,9 +170,54 @@ def handle_message(step: Step, msg: Message) -> None:
                 if unify(p.literal, trigger.literal, {}, q) is not None:
                     found.append(CodeTerm(p.plan))
         send(step, msg.sender, "tellHow", ListTerm(tuple(found)), msg.msg_id)
-    elif ilf == "signal":
-        if type(content) is Struct:
-            step.events += (Event(Trigger(TriggerOp.ADD, TriggerType.BELIEF, _with_source(content, sender))),)  # type: ignore[arg-type]
+    elif ilf == "signal" and type(content) is Struct:
+        step.events += (
+            Event(Trigger(TriggerOp.ADD, TriggerType.BELIEF, _with_source(content, sender))),
+        )
+
+
+def _named(content: Term) -> tuple[Term, dict[str, Term]]:
+    """The question with each anonymous variable (``_``, ``_X``: every occurrence distinct)
+    made a named one, so that the answer binds it as Jason's does; and the renaming back, for
+    what stays unbound."""
+    if content.ground:
+        return content, {}
+    back: dict[str, Term] = {}
+    return _name_anonymous(content, back), back
+
+
+def _name_anonymous(t: Term, back: dict[str, Term]) -> Term:
+    if t.ground:
+        return t
+    if type(t) is Var:
+        if t.name[0] != "_":
+            return t
+        new = Var(f"#ask{len(back) + 1}", t.annots, t.negated, t.ns, t.loc)
+        back[new.name] = Var("_")
+        return new
+    if type(t) is Struct:
+        return Struct(
+            t.functor,
+            tuple(_name_anonymous(a, back) for a in t.args),
+            sorted_annots(_name_anonymous(a, back) for a in t.annots) if t.annots else (),
+            t.negated,
+            t.ns,
+            t.loc,
+        )
+    if type(t) is ListTerm:
+        return ListTerm(
+            tuple(_name_anonymous(i, back) for i in t.items),
+            _name_anonymous(t.tail, back) if t.tail is not None else None,
+            t.loc,
+        )
+    return t  # a formula (a & b...) keeps its anonymous variables
+
+
+def _unnamed(t: Term, back: dict[str, Term]) -> Term:
+    if not back or t.ground:
+        return t
+    left = {n: back[n] for n in free_vars(t) if n in back}
+    return substitute(t, left) if left else t
 
 
 def _resume_asker(step: Step, intention: object, msg: Message, sender: str) -> None:
@@ -137,18 +237,24 @@ def _resume_asker(step: Step, intention: object, msg: Message, sender: str) -> N
     elif type(content) is Struct:
         content = _with_source(content, sender)
     elif type(content) is ListTerm and question == atom("askAll"):
-        content = ListTerm(tuple(_with_source(t, sender) for t in content.items))  # type: ignore[attr-defined]
+        content = ListTerm(tuple(_with_source(t, sender) for t in content.items))
     s = unify(f.term.args[3], content, im.subst, step.query)
     if s is None:
         from agentbox.semantics.rules import generate_goal_deletion
 
-        generate_goal_deletion(step, intention, "ask_failed", "the answer does not unify with the fourth argument of .send", f)
+        generate_goal_deletion(
+            step,
+            intention,
+            "ask_failed",
+            "the answer does not unify with the fourth argument of .send",
+            f,
+        )
         return
     _continue(step, intention, _advance(im, s))
 
 
 def _plans_in(content: Term) -> list[Plan]:
-    items = content.items if type(content) is ListTerm else (content,)  # type: ignore[attr-defined]
+    items = content.items if type(content) is ListTerm else (content,)
     plans: list[Plan] = []
     for t in items:
         if type(t) is CodeTerm and isinstance(t.code, Plan):

@@ -33,7 +33,7 @@ def _popcount(x: int) -> int:
     return x.bit_count()
 
 
-class _Leaf(tuple):  # type: ignore[type-arg]
+class _Leaf(tuple):
     """A (key, value) pair, distinguishable from a child node."""
 
     __slots__ = ()
@@ -144,7 +144,7 @@ class PMap(Generic[K, V]):
         if not root[1]:
             return default
         v = _lookup(root, key, hash(key))
-        return default if v is _MISSING else v  # type: ignore[no-any-return]
+        return default if v is _MISSING else v
 
     def __contains__(self, key: object) -> bool:
         return bool(self._root[1]) and _lookup(self._root, key, hash(key)) is not _MISSING

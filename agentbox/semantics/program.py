@@ -28,8 +28,8 @@ from agentbox.lang.ast import (
     Var,
     atom,
 )
-from agentbox.lang.order import sorted_annots
 from agentbox.lang.errors import display_path
+from agentbox.lang.order import sorted_annots
 from agentbox.semantics.beliefs import SOURCE_SELF, BeliefBase, has_source
 from agentbox.semantics.code import code_terms
 from agentbox.semantics.compile import compile_context, compile_match
@@ -139,11 +139,13 @@ class PlanLibrary:
     def of(plans: Iterable[Plan]) -> PlanLibrary:
         return PlanLibrary(tuple(CompiledPlan(p, i) for i, p in enumerate(plans)))
 
-    def candidates(self, op: TriggerOp, ttype: TriggerType, literal: Term) -> tuple[CompiledPlan, ...]:
+    def candidates(
+        self, op: TriggerOp, ttype: TriggerType, literal: Term
+    ) -> tuple[CompiledPlan, ...]:
         """The plans whose trigger could match an event (same kind, functor and arity)."""
         if type(literal) is not Struct:
             return self.plans_of_kind(op, ttype)
-        key = (op, ttype, literal.functor, len(literal.args))  # type: ignore[attr-defined]
+        key = (op, ttype, literal.functor, len(literal.args))
         found = self._cache.get(key)
         if found is None:
             specific = self._index.get(key, ())
@@ -181,7 +183,8 @@ class PlanLibrary:
 
     def __eq__(self, other: object) -> bool:
         return self is other or (
-            isinstance(other, PlanLibrary) and [p.plan for p in self.plans] == [p.plan for p in other.plans]
+            isinstance(other, PlanLibrary)
+            and [p.plan for p in self.plans] == [p.plan for p in other.plans]
         )
 
     def __hash__(self) -> int:
@@ -196,9 +199,12 @@ class PlanLibrary:
 
 class AgentConfig:
     """What does not change while an agent runs: its name, the internal actions and functions
-    it can call, and the interpreter's settings."""
+    it can call, the interpreter's settings and, when the agent runs in a system that knows
+    them, the names of the agents it can send messages to (``agents``; None: not known, any
+    name is accepted)."""
 
     __slots__ = (
+        "agents",
         "body_actions",
         "functions",
         "max_depth",
@@ -219,6 +225,7 @@ class AgentConfig:
         max_depth: int = 400,
         tick: int = 1,
         warnings: tuple[str, ...] = (),
+        agents: frozenset[str] | None = None,
     ) -> None:
         self.name = name
         self.body_actions = body_actions
@@ -228,6 +235,21 @@ class AgentConfig:
         self.max_depth = max_depth
         self.tick = tick
         self.warnings = warnings
+        self.agents = agents
+
+    def with_agents(self, agents: Iterable[str] | None) -> AgentConfig:
+        """A copy knowing the names of the agents of its system (None: not known)."""
+        return AgentConfig(
+            self.name,
+            self.body_actions,
+            self.query_actions,
+            self.functions,
+            self.source,
+            self.max_depth,
+            self.tick,
+            self.warnings,
+            frozenset(agents) if agents is not None else None,  # a frozenset is kept as it is
+        )
 
 
 def compile_plan(plan: Plan, index: int) -> CompiledPlan:
@@ -235,7 +257,8 @@ def compile_plan(plan: Plan, index: int) -> CompiledPlan:
 
 
 def _rule_function(name: str, arity: int, rule_functor: str) -> Callable[..., Term]:
-    """A function defined by a rule: ``f(A1..An)`` is the last argument of ``rule(A1..An,R)``."""
+    """A function defined by a rule: ``f(A1..An)`` is the last argument of ``rule(A1..An,R)``;
+    its arguments may have free variables (Jason's ``RuleToFunction``)."""
 
     def call(args: tuple[Term, ...], q: Any) -> Term:
         from agentbox.semantics.errors import ReasoningError
@@ -245,10 +268,14 @@ def _rule_function(name: str, arity: int, rule_functor: str) -> Callable[..., Te
         goal = Struct(rule_functor, (*args, result))
         answer = solve_first(goal, {}, q)
         if answer is None:
-            raise ReasoningError("function_failed", f"the function {name}/{arity} ({rule_functor}) has no value")
+            raise ReasoningError(
+                "function_failed", f"the function {name}/{arity} ({rule_functor}) has no value"
+            )
         return resolve(result, answer, q)
 
-    return call
+    from agentbox.semantics.stdlib.registry import mark_unground
+
+    return mark_unground(call)
 
 
 def load_agent(
@@ -262,7 +289,9 @@ def load_agent(
     """The initial state of an agent running ``program``."""
     from agentbox.semantics.stdlib import registry
 
-    agent_name = name or (Path(program.source).stem if not program.source.startswith("<") else "agent")
+    agent_name = name or (
+        Path(program.source).stem if not program.source.startswith("<") else "agent"
+    )
     functions = dict(registry.FUNCTIONS)
     warnings: list[str] = []
     beliefs: list[Struct] = []
@@ -307,10 +336,18 @@ def load_agent(
     clauses.extend(extra_beliefs)
     for clause in reversed(clauses):
         if isinstance(clause, Rule):
-            head = clause.head if has_source(clause.head) else clause.head.with_annots(sorted_annots((*clause.head.annots, SOURCE_SELF)))
+            head = (
+                clause.head
+                if has_source(clause.head)
+                else clause.head.with_annots(sorted_annots((*clause.head.annots, SOURCE_SELF)))
+            )
             bb = bb.add_rule(Rule(head, clause.body, clause.loc), at_end=False)
             continue
-        lit = clause if has_source(clause) else clause.with_annots(sorted_annots((*clause.annots, SOURCE_SELF)))
+        lit = (
+            clause
+            if has_source(clause)
+            else clause.with_annots(sorted_annots((*clause.annots, SOURCE_SELF)))
+        )
         if not lit.ground:
             bb = bb.add_rule(Rule(lit, _TRUE, lit.loc), at_end=False)
             continue
@@ -334,7 +371,9 @@ def _seed(name: str) -> int:
     return h or 1
 
 
-def _directive(d: Directive, functions: dict[tuple[str, int], Callable[..., Term]], warnings: list[str]) -> None:
+def _directive(
+    d: Directive, functions: dict[tuple[str, int], Callable[..., Term]], warnings: list[str]
+) -> None:
     where = f"{d.loc.file}:{d.loc.line}" if d.loc else "?"
     if d.name == "register_function":
         args = d.args
@@ -348,12 +387,18 @@ def _directive(d: Directive, functions: dict[tuple[str, int], Callable[..., Term
                 )
                 return
         if len(args) == 1 and isinstance(args[0], String):
-            warnings.append(f"{where}: register_function(\"{args[0].value}\") names a Java class; ignored")
+            warnings.append(
+                f'{where}: register_function("{args[0].value}") names a Java class; ignored'
+            )
             return
-        raise LoadError(f'{where}: register_function needs ("name", arity, "rule"), e.g. register_function("search.h",2,"h")')
+        raise LoadError(
+            f'{where}: register_function needs ("name", arity, "rule"), e.g. register_function("search.h",2,"h")'
+        )
     if d.items is not None:
         if d.name != "namespace":
-            warnings.append(f"{where}: the '{d.name}' block is read as plain plans (goal patterns are not expanded)")
+            warnings.append(
+                f"{where}: the '{d.name}' block is read as plain plans (goal patterns are not expanded)"
+            )
         return
     if d.name in ("include",):
         return

@@ -13,7 +13,7 @@ intention) are delegated to a selection strategy (:mod:`agentbox.semantics.selec
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable
 from typing import TYPE_CHECKING, Any
 
 from agentbox.lang.ast import (
@@ -120,7 +120,7 @@ def _builder(term: Term) -> Any:
     if entry is None or entry[0] is not term:
         from agentbox.semantics.compile import compile_builder
 
-        plain = type(term) is Struct and not term.annots  # type: ignore[attr-defined]
+        plain = type(term) is Struct and not term.annots
         entry = _BUILDERS[id(term)] = (term, compile_builder(term, _SELF_ONLY if plain else ()))
     return entry[1]
 
@@ -140,7 +140,7 @@ def event_literal(term: Term, s: Subst, q: Query) -> Struct:
         names = free_vars(lit)
         if names:
             lit = substitute(lit, fresh_names(names))
-    st: Struct = lit  # type: ignore[assignment]
+    st: Struct = lit
     annots = st.annots
     if annots is _SELF_ONLY:  # attached by the builder
         return st
@@ -149,9 +149,6 @@ def event_literal(term: Term, s: Subst, q: Query) -> Struct:
     if not has_source(st):
         st = st.with_annots(sorted_annots((*annots, SOURCE_SELF)))
     return st
-
-
-
 
 
 def _show(t: Any) -> str:
@@ -190,15 +187,18 @@ def settle(im_plan: CompiledPlan, s: Subst, q: Query) -> Subst:
 # ---- start of a cycle -------------------------------------------------------------------------
 
 
-def start_cycle(step: Step) -> None:
+def start_cycle(step: Step, jump: bool = True) -> None:
     """StartRC, for an agent with intentions set aside: wake those whose ``.wait`` is over.
 
     The clock advances ``config.tick`` per cycle (the caller has done that); when nothing but
-    waiting intentions is left, it jumps to the earliest deadline, so that waits cost no
-    cycles and keep their order.
+    waiting intentions is left and ``jump`` allows it, it jumps to the earliest deadline, so
+    that waits cost no cycles and keep their order. (A runner of several agents jumps their
+    clocks itself, together, and a real-time runner never jumps: they pass ``jump=False``.)
     """
     if step.waiting:
-        if not (step.events or step.running or step.mailbox or step.feedback or step.pending):
+        if jump and not (
+            step.events or step.running or step.mailbox or step.feedback or step.pending
+        ):
             timed = [w.until for w in step.waiting if w.until > 0]
             if timed and min(timed) > step.clock:
                 step.clock = min(timed)
@@ -208,7 +208,9 @@ def start_cycle(step: Step) -> None:
 def _wake(step: Step) -> None:
     """Intentions whose ``.wait`` is over go back to the queue: the time has come, the awaited
     event has happened or the condition holds (binding its variables), or the timeout passed
-    (an unanswered question then gets the answer ``timeout``)."""
+    (an unanswered question then gets the answer ``timeout``; a ``.wait`` for an event or a
+    condition fails with ``error(wait_timeout)``, unless it has a third argument, which gets the
+    time waited — as it does when the event or the condition comes)."""
     keep: list[Waiting] = []
     woke = False
     q = step.query
@@ -216,18 +218,23 @@ def _wake(step: Step) -> None:
         i = w.intention
         reason = w.reason
         s: Subst | None = None
-        if reason == "event":
-            t: Trigger = w.key
-            for e in step.events:
-                et = e.trigger
-                if et.op is t.op and et.type is t.type:
-                    s = unify(t.literal, et.literal, i.top.subst, q)
-                    if s is not None:
-                        break
-        elif reason == "condition":
-            s = solve_first(w.key, i.top.subst, q)
+        try:
+            if reason == "event":
+                t: Trigger = w.key
+                for e in step.events:
+                    et = e.trigger
+                    if et.op is t.op and et.type is t.type:
+                        s = unify(t.literal, et.literal, i.top.subst, q)
+                        if s is not None:
+                            break
+            elif reason == "condition":
+                s = solve_first(w.key, i.top.subst, q)
+        except ReasoningError:
+            s = None  # as Jason's believes(): an error is no answer
+        timed_out = False
         if s is None and w.until > 0 and w.until <= step.clock:
             s = i.top.subst
+            timed_out = True
             if reason == "answer":
                 f = i.top.body.formula if i.top.body is not None else None
                 if isinstance(f, Deed) and type(f.term) is Struct and len(f.term.args) >= 4:
@@ -236,10 +243,37 @@ def _wake(step: Step) -> None:
             keep.append(w)
             continue
         woke = True
+        if reason == "event" or reason == "condition":
+            wait_args = _wait_args(i)
+            if len(wait_args) >= 3:
+                s = _bind_elapsed(wait_args, w.until, s, step) or s
+            elif timed_out:
+                f = i.top.body.formula if i.top.body is not None else None
+                generate_goal_deletion(step, i, "wait_timeout", "timeout in .wait", f)
+                continue
         step.running += (i.replace_top(_advance(i.top, settle(i.top.plan, s, q))),)
     if woke:
         step.waiting = tuple(keep)
         step.fired |= WAKE
+
+
+def _wait_args(i: Intention) -> tuple[Term, ...]:
+    """The arguments, as written, of the ``.wait`` an intention is waiting at."""
+    body = i.top.body
+    f = body.formula if body is not None else None
+    if isinstance(f, Deed) and type(f.term) is Struct:
+        return f.term.args
+    return ()
+
+
+def _bind_elapsed(args: tuple[Term, ...], until: int, s: Subst, step: Step) -> Subst | None:
+    """``.wait(E, Timeout, Elapsed)``: Elapsed is the time waited, in milliseconds."""
+    q = step.query
+    timeout = resolve(args[1], s, q)
+    if type(timeout) is not Number:
+        return None
+    started = until - int(timeout.value)
+    return unify(args[2], Number(step.clock - started), s, q)
 
 
 def _advance(im: IM, s: Subst | None = None) -> IM:
@@ -275,7 +309,11 @@ def perceive(step: Step, percepts: Iterable[Struct]) -> None:
             if step.plans.has_candidate(TriggerOp.DEL, TriggerType.BELIEF, removed):
                 step.events += (Event(Trigger(TriggerOp.DEL, TriggerType.BELIEF, removed)),)
     for p in wanted.values():
-        lit = p if SOURCE_PERCEPT in p.annots else p.with_annots(sorted_annots((*p.annots, SOURCE_PERCEPT)))
+        lit = (
+            p
+            if SOURCE_PERCEPT in p.annots
+            else p.with_annots(sorted_annots((*p.annots, SOURCE_PERCEPT)))
+        )
         bb, added = bb.add(lit)
         if added is not None:
             changed = True
@@ -315,10 +353,7 @@ def atomic_blocked(step: Step) -> bool:
     for p in step.pending:
         if p.intention.atomic:
             return True
-    for w in step.waiting:
-        if w.intention.atomic:
-            return True
-    return False
+    return any(w.intention.atomic for w in step.waiting)
 
 
 def sel_ev(step: Step, selection: Selection) -> list[Step]:
@@ -333,8 +368,8 @@ def sel_ev(step: Step, selection: Selection) -> list[Step]:
     if (step.pending or step.waiting) and atomic_blocked(step):
         return [step]
     for idx, e in enumerate(step.events):
-        i = e.intention
-        if i is not None and i.atomic:
+        ei = e.intention
+        if ei is not None and ei.atomic:
             step.event = e
             step.events = step.events[:idx] + step.events[idx + 1 :]
             step.fired |= SEL_EV
@@ -361,7 +396,9 @@ def rel_pl(step: Step) -> tuple[CompiledPlan, ...]:
     return step.plans.candidates(t.op, t.type, t.literal)
 
 
-def appl_pl(step: Step, candidates: tuple[CompiledPlan, ...], wanted: str = "first") -> list[Option]:
+def appl_pl(
+    step: Step, candidates: tuple[CompiledPlan, ...], wanted: str = "first"
+) -> list[Option]:
     """ApplPl: the plans whose trigger unifies with the event and whose context then holds,
     each with its first answer (every answer for plans annotated ``[all_unifs]``).
 
@@ -374,16 +411,20 @@ def appl_pl(step: Step, candidates: tuple[CompiledPlan, ...], wanted: str = "fir
     q = step.query
     out: list[Option] = []
     for plan in candidates:
-        s0 = plan.match(lit, q)
-        if s0 is None:
+        try:
+            s0 = plan.match(lit, q)
+            if s0 is None:
+                continue
+            if plan.all_unifs and plan.context is not None:
+                for answer in solve(plan.context, s0, q):
+                    out.append(Option(plan, settle(plan, answer, q)))
+                if out and wanted == "first":
+                    return out[:1]
+                continue
+            s1 = plan.test(s0, q)
+        except ReasoningError as err:
+            _context_error(step, plan, err)
             continue
-        if plan.all_unifs and plan.context is not None:
-            for s1 in solve(plan.context, s0, q):
-                out.append(Option(plan, settle(plan, s1, q)))
-            if out and wanted == "first":
-                return out[:1]
-            continue
-        s1 = plan.test(s0, q)
         if s1 is None:
             continue
         opt = Option(plan, s1 if s1 is s0 else settle(plan, s1, q))
@@ -396,6 +437,14 @@ def appl_pl(step: Step, candidates: tuple[CompiledPlan, ...], wanted: str = "fir
                 continue
         out.append(opt)
     return out
+
+
+def _context_error(step: Step, plan: CompiledPlan, err: ReasoningError) -> None:
+    """An error while checking a plan (its trigger or context): as in Jason, the plan is not
+    applicable and the error is reported (a failure that drops nothing)."""
+    assert step.event is not None
+    trigger = _trigger_text(step.event.trigger)
+    step.failures += (Failure(err.kind, err.message, plan.location, trigger, False, plan.name),)
 
 
 def sel_appl(step: Step, selection: Selection, options: list[Option]) -> list[Step]:
@@ -430,7 +479,9 @@ def no_applicable_plan(step: Step, relevant: bool) -> bool:
         if t.is_addition:
             _goal_deletion_from_event(step, e, f"no_{kind}", msg)
         else:
-            step.failures += (Failure(f"no_{kind}", msg, _loc_of(t.literal), _trigger_text(t), True),)
+            step.failures += (
+                Failure(f"no_{kind}", msg, _loc_of(t.literal), _trigger_text(t), True),
+            )
         return False
     if e.intention is not None:
         i = e.intention
@@ -481,8 +532,8 @@ def add_im(step: Step) -> None:
         and body.next is None
         and type(tt.literal) is Struct
         and type(t.literal) is Struct
-        and tt.literal.functor == t.literal.functor  # type: ignore[attr-defined]
-        and len(tt.literal.args) == len(t.literal.args)  # type: ignore[attr-defined]
+        and tt.literal.functor == t.literal.functor
+        and len(tt.literal.args) == len(t.literal.args)
     ):
         ret = _tro_ret(ims[-2], top, step.query) if len(ims) > 1 else None
         step.running += (Intention(i.iid, (*ims[:-1], IM(plan, t, plan.body, opt.subst, ret))),)
@@ -499,7 +550,7 @@ _BELIEF = TriggerType.BELIEF
 def _same_predicate(a: Term, b: Term) -> bool:
     if type(a) is not Struct or type(b) is not Struct:
         return False
-    return a.functor == b.functor and len(a.args) == len(b.args)  # type: ignore[attr-defined]
+    return a.functor == b.functor and len(a.args) == len(b.args)
 
 
 def _call_names(caller: IM, q: Query) -> list[str]:
@@ -546,7 +597,9 @@ def proc_act(step: Step) -> Intention | None:
         i = pa.intention
         if ok:
             return i.replace_top(_advance(i.top))
-        generate_goal_deletion(step, i, "action_failed", reason or f"the action {_show(pa.action)} failed")
+        generate_goal_deletion(
+            step, i, "action_failed", reason or f"the action {_show(pa.action)} failed"
+        )
         return None
     return None
 
@@ -567,7 +620,9 @@ def sel_int(step: Step, selection: Selection) -> list[Step]:
     choices = selection.select_intention(step)
     if len(choices) == 1:
         return [_take_intention(step, choices[0])]
-    return [_take_intention(step.clone(), idx) for idx in choices[1:]] + [_take_intention(step, choices[0])]
+    return [_take_intention(step.clone(), idx) for idx in choices[1:]] + [
+        _take_intention(step, choices[0])
+    ]
 
 
 def _take_intention(step: Step, idx: int) -> Step:
@@ -633,24 +688,28 @@ def _exec_deed(step: Step, i: Intention, im: IM, d: Deed) -> None:
     if kind is DeedKind.ACTION:
         term = resolve(d.term, s, q)
         if type(term) is Var:
-            raise ReasoningError("body_var_without_value", f"the action {_show(d.term)} has no value")
+            raise ReasoningError(
+                "body_var_without_value", f"the action {_show(d.term)} has no value"
+            )
         if type(term) is CodeTerm and not isinstance(term.code, Plan | Trigger | Struct):
             # A variable bound to a plan body ({ a; b }): run it in place.
             _continue(step, i, im.with_body(Cont.of(term.code, im.body.next)))  # type: ignore[arg-type,union-attr]
             return
         if type(term) is not Struct:
             raise ReasoningError("body_var_not_literal", f"{_show(term)} is not an action")
-        if "." in term.functor:  # type: ignore[attr-defined]
+        if "." in term.functor:
             _exec_deed(step, i, im, Deed(DeedKind.INTERNAL_ACTION, term, d.loc))
             return
         aid = step.free_action_id()
-        step.pending += (PendingAction(aid, term, i),)  # type: ignore[arg-type]
-        step.actions += (term,)  # type: ignore[assignment]
+        step.pending += (PendingAction(aid, term, i),)
+        step.actions += (term,)
         return
     if kind is DeedKind.CONSTRAINT:
         answer = solve_first(d.term, s, q)
         if answer is None:
-            raise ReasoningError("constraint_failed", f"constraint {_show(d.term)} was not satisfied")
+            raise ReasoningError(
+                "constraint_failed", f"constraint {_show(d.term)} was not satisfied"
+            )
         _continue(step, i, _advance(im, settle(im.plan, answer, q)))
         return
     if kind is DeedKind.TEST:
@@ -683,7 +742,15 @@ def _exec_test(step: Step, i: Intention, im: IM, d: Deed) -> None:
     raise ReasoningError("test_goal_failed", f"failed to test '{_show(term)}'")
 
 
-_SAME_FOCUS = frozenset({DeedKind.ADD_BEL, DeedKind.ADD_BEL_BEGIN, DeedKind.ADD_BEL_END, DeedKind.DEL_BEL, DeedKind.DEL_ADD_BEL})
+_SAME_FOCUS = frozenset(
+    {
+        DeedKind.ADD_BEL,
+        DeedKind.ADD_BEL_BEGIN,
+        DeedKind.ADD_BEL_END,
+        DeedKind.DEL_BEL,
+        DeedKind.DEL_ADD_BEL,
+    }
+)
 
 
 def _exec_belief_change(step: Step, i: Intention, im: IM, d: Deed) -> None:
@@ -697,11 +764,13 @@ def _exec_belief_change(step: Step, i: Intention, im: IM, d: Deed) -> None:
     if type(term) is CodeTerm:
         from agentbox.semantics.calls import plan_term_change
 
-        plan_term_change(step, i, im, d, term)  # type: ignore[arg-type]
+        plan_term_change(step, i, im, d, term)
         return
     if type(term) is not Struct:
-        raise ReasoningError("body_var_not_literal", f"{_show(term)} is not a literal to add or remove")
-    lit: Struct = term  # type: ignore[assignment]
+        raise ReasoningError(
+            "body_var_not_literal", f"{_show(term)} is not a literal to add or remove"
+        )
+    lit: Struct = term
     if not has_source(lit):
         lit = lit.with_annots(sorted_annots((*lit.annots, SOURCE_SELF)))
     if not lit.ground:
@@ -710,13 +779,20 @@ def _exec_belief_change(step: Step, i: Intention, im: IM, d: Deed) -> None:
     bb = step.beliefs
     changed_event = False
     if kind is DeedKind.DEL_ADD_BEL:
-        anon = Struct(lit.functor, tuple(Var("_") for _ in lit.args), lit.annots, lit.negated, lit.ns)
+        anon = Struct(
+            lit.functor, tuple(Var("_") for _ in lit.args), lit.annots, lit.negated, lit.ns
+        )
         bb, removed, s = _remove_belief(bb, anon, s, q)
         if removed is not None:
             step.removed += (removed,)
             step.events += (Event(Trigger(TriggerOp.DEL, TriggerType.BELIEF, removed)),)
         kind = DeedKind.ADD_BEL
-    if kind in (DeedKind.ADD_BEL, DeedKind.ADD_BEL_BEGIN, DeedKind.ADD_BEL_END, DeedKind.ADD_BEL_NEW_FOCUS):
+    if kind in (
+        DeedKind.ADD_BEL,
+        DeedKind.ADD_BEL_BEGIN,
+        DeedKind.ADD_BEL_END,
+        DeedKind.ADD_BEL_NEW_FOCUS,
+    ):
         bb, added = bb.add(lit, at_end=kind is DeedKind.ADD_BEL_END)
         step.set_beliefs(bb)
         if added is not None:
@@ -795,7 +871,11 @@ class _ForEach:
         self.base = base
 
     def _key(self) -> tuple[object, ...]:
-        return (self.stmt, tuple(frozenset(r.items()) for r in self.remaining), frozenset(self.base.items()))
+        return (
+            self.stmt,
+            tuple(frozenset(r.items()) for r in self.remaining),
+            frozenset(self.base.items()),
+        )
 
     def __eq__(self, other: object) -> bool:
         return type(other) is _ForEach and self._key() == other._key()
@@ -828,14 +908,14 @@ def _exec_while(step: Step, i: Intention, im: IM, f: While | _Loop) -> None:
     s = im.subst
     if type(f) is _Loop:
         s = {k: v for k, v in s.items() if k not in f.bound}
-    answer = solve_first(stmt.condition, s, q)  # type: ignore[union-attr]
+    answer = solve_first(stmt.condition, s, q)
     if answer is None:
         _continue(step, i, im.with_body(rest, s))
         return
     answer = settle(im.plan, answer, q)
     bound = tuple(sorted(k for k in answer if k not in s))
-    again = Cont(_Loop(stmt, bound), rest)  # type: ignore[arg-type]
-    _continue(step, i, im.with_body(Cont.of(stmt.body, again), answer))  # type: ignore[union-attr]
+    again = Cont(_Loop(stmt, bound), rest)
+    _continue(step, i, im.with_body(Cont.of(stmt.body, again), answer))
 
 
 def _exec_for(step: Step, i: Intention, im: IM, f: For | _ForEach) -> None:
@@ -848,12 +928,12 @@ def _exec_for(step: Step, i: Intention, im: IM, f: For | _ForEach) -> None:
         answers = tuple(settle(im.plan, a, q) for a in solve(f.condition, base, q))
         stmt = f
     else:
-        base, answers, stmt = f.base, f.remaining, f.stmt  # type: ignore[union-attr,assignment]
+        base, answers, stmt = f.base, f.remaining, f.stmt  # type: ignore[union-attr]
     if not answers:
         _continue(step, i, im.with_body(rest, base))
         return
     first, later = answers[0], answers[1:]
-    again = Cont(_ForEach(stmt, later, base), rest)  # type: ignore[arg-type]
+    again = Cont(_ForEach(stmt, later, base), rest)
     _continue(step, i, im.with_body(Cont.of(stmt.body, again), first))
 
 
@@ -870,29 +950,40 @@ def _error_annots(kind: str, message: str, code: Term | None, loc: Any) -> tuple
     return tuple(annots)
 
 
-def _find_event_for_failure(step: Step, i: Intention, trigger: Trigger) -> tuple[Trigger, Intention] | None:
+def _find_event_for_failure(
+    step: Step, i: Intention, trigger: Trigger
+) -> tuple[Trigger, Intention] | None:
     """Jason's findEventForFailure: from the top of the intention down, the first goal that has
-    a ``-!g`` plan (by functor and arity); the fail event carries the whole intention."""
-    ims = list(reversed(i.ims))
+    a ``-!g`` plan (by functor and arity); the fail event carries the whole intention. For a
+    failure inside a failure plan ``-!g`` the search starts below the plans for ``g`` (the
+    plans above ``g``, then ``g``'s own, are skipped)."""
+    ims = i.ims
+    last = len(ims) - 1  # positions count from the top: 0 is ims[-1], last the bottom
     pos = 0
     t = trigger
-    if t.is_goal and not t.is_addition and len(ims) > 1:
-        # a failure inside a failure plan: look below the goal that failed
-        pos = 1
-        while pos < len(ims) - 1 and unify(ims[pos].trigger.literal, t.literal, {}, step.query) is not None:
+    if t.is_goal and not t.is_addition:
+        q = step.query
+        found = False
+        while pos < last and not found:
             pos += 1
-        t = ims[pos].trigger
-    fail = Trigger(TriggerOp.DEL, t.type, t.literal)
-    while not step.plans.has_candidate(TriggerOp.DEL, t.type, t.literal) and pos < len(ims) - 1:
+            while (
+                pos < last and unify(ims[last - pos].trigger.literal, t.literal, {}, q) is not None
+            ):
+                pos += 1
+                found = True
+        t = ims[last - pos].trigger
+    plans = step.plans
+    while not plans.has_candidate(TriggerOp.DEL, t.type, t.literal) and pos < last:
         pos += 1
-        t = ims[pos].trigger
-        fail = Trigger(TriggerOp.DEL, t.type, t.literal)
-    if t.is_goal and step.plans.has_candidate(TriggerOp.DEL, t.type, t.literal):
-        return fail, i
+        t = ims[last - pos].trigger
+    if t.is_goal and plans.has_candidate(TriggerOp.DEL, t.type, t.literal):
+        return Trigger(TriggerOp.DEL, t.type, t.literal), i
     return None
 
 
-def generate_goal_deletion(step: Step, i: Intention, kind: str, message: str, formula: Any = None) -> None:
+def generate_goal_deletion(
+    step: Step, i: Intention, kind: str, message: str, formula: Any = None
+) -> None:
     """Goal failure: the goal of the failing plan (or the nearest below it that has one) gets a
     ``-!g`` event with ``error``, ``error_msg``, ``code``, ``code_src`` and ``code_line``
     annotations; without such a plan the whole intention is dropped (Jason warns "No failure
@@ -902,31 +993,37 @@ def generate_goal_deletion(step: Step, i: Intention, kind: str, message: str, fo
     code = None
     loc = None
     if isinstance(formula, Deed):
-        code = resolve(formula.term, im.subst, step.query)
+        try:
+            code = resolve(formula.term, im.subst, step.query)
+        except ReasoningError:  # the formula's own error (``X = math.floor(a)``): not evaluated
+            code = resolve(formula.term, im.subst)
         loc = formula.loc
     elif formula is not None:
         loc = getattr(formula, "loc", None)
     where = f"{loc.file}:{loc.line}" if loc is not None else None
+    # the text for people: Jason's error_msg, or what failed when it has none (.fail)
+    shown = message or (f"{_show(code)} failed" if code is not None else kind)
     step.fired |= FAIL
     if found is None:
-        step.failures += (Failure(kind, message, where, _trigger_text(im.trigger), True),)
+        step.failures += (Failure(kind, shown, where, _trigger_text(im.trigger), True),)
         return
     fail, intention = found
     lit = fail.literal
     annots = _error_annots(kind, message, code, loc)
     if type(lit) is Struct:
-        lit = lit.with_annots(sorted_annots((*lit.annots, *annots)))  # type: ignore[attr-defined]
-    step.failures += (Failure(kind, message, where, _trigger_text(im.trigger), False),)
+        lit = lit.with_annots(sorted_annots((*lit.annots, *annots)))
+    step.failures += (Failure(kind, shown, where, _trigger_text(im.trigger), False),)
     step.events += (Event(Trigger(fail.op, fail.type, lit), intention),)
 
 
 def _goal_deletion_from_event(step: Step, e: Event, kind: str, message: str) -> None:
     """A goal with no (applicable) plan fails: Jason's generateGoalDeletionFromEvent."""
     t = e.trigger
+    found: tuple[Trigger, Intention | None] | None
     if e.intention is not None:
         found = _find_event_for_failure(step, e.intention, t)
     elif step.plans.has_candidate(TriggerOp.DEL, t.type, t.literal):
-        found = (Trigger(TriggerOp.DEL, t.type, t.literal), None)  # type: ignore[assignment]
+        found = (Trigger(TriggerOp.DEL, t.type, t.literal), None)
     else:
         found = None
     where = _loc_of(t.literal)
@@ -936,7 +1033,9 @@ def _goal_deletion_from_event(step: Step, e: Event, kind: str, message: str) -> 
     fail, intention = found
     lit = fail.literal
     if type(lit) is Struct:
-        lit = lit.with_annots(sorted_annots((*lit.annots, *_error_annots(kind, message, t.literal, None))))  # type: ignore[attr-defined]
+        lit = lit.with_annots(
+            sorted_annots((*lit.annots, *_error_annots(kind, message, t.literal, None)))
+        )
     step.failures += (Failure(kind, message, where, _trigger_text(t), False),)
     step.events += (Event(Trigger(fail.op, fail.type, lit), intention),)
 
@@ -987,13 +1086,16 @@ def _unwind_failure(ims: list[IM], fail: Trigger, q: Query) -> None:
         and unify(resolve(im.body.formula.term, im.subst, q), lit, {}, q) is not None
     ):
         im = ims.pop()
-        while ims and not (
-            im.trigger.is_goal and unify(im.trigger.literal, lit, {}, q) is not None
-        ) and not (
-            ims[-1].body is not None
-            and isinstance(ims[-1].body.formula, Deed)
-            and ims[-1].body.formula.kind is DeedKind.ACHIEVE
-            and unify(resolve(ims[-1].body.formula.term, ims[-1].subst, q), lit, {}, q) is not None
+        while (
+            ims
+            and not (im.trigger.is_goal and unify(im.trigger.literal, lit, {}, q) is not None)
+            and not (
+                ims[-1].body is not None
+                and isinstance(ims[-1].body.formula, Deed)
+                and ims[-1].body.formula.kind is DeedKind.ACHIEVE
+                and unify(resolve(ims[-1].body.formula.term, ims[-1].subst, q), lit, {}, q)
+                is not None
+            )
         ):
             im = ims.pop()
 
@@ -1010,7 +1112,7 @@ def _join_values(caller: IM, callee: IM | None, q: Query) -> Subst:
     for k, name in enumerate(names, 1):
         source_term = ret[k - 1] if ret is not None else Var(f"{FRESH}{k}")
         value = resolve(source_term, callee.subst, q)
-        if type(value) is Var and value.name[0] == FRESH:  # type: ignore[attr-defined]
+        if type(value) is Var and value.name[0] == FRESH:
             continue  # still unbound in the subgoal
         if not value.ground:
             # variables of the subgoal's plan stay free: rename them apart for the caller
@@ -1018,7 +1120,9 @@ def _join_values(caller: IM, callee: IM | None, q: Query) -> Subst:
             if inner:
                 used = [int(x[1:]) for x in s if x[0] == FRESH and x[1:].isdigit()]
                 start = max(used, default=0) + 1
-                value = substitute(value, {n: Var(f"{FRESH}{start + j}") for j, n in enumerate(inner)})
+                value = substitute(
+                    value, {n: Var(f"{FRESH}{start + j}") for j, n in enumerate(inner)}
+                )
         s[name] = value
         changed = True
     return s if changed else caller.subst
@@ -1029,8 +1133,6 @@ def _join_values(caller: IM, callee: IM | None, q: Query) -> Subst:
 
 def list_items(t: Term) -> tuple[Term, ...] | None:
     """The items of a proper list, or None."""
-    if type(t) is ListTerm and t.tail is None:  # type: ignore[attr-defined]
-        return t.items  # type: ignore[attr-defined,no-any-return]
+    if type(t) is ListTerm and t.tail is None:
+        return t.items
     return None
-
-

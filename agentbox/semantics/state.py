@@ -74,9 +74,9 @@ class Cont:
                 return True
             if type(b) is not Cont or a is None:
                 return False
-            if a.formula != b.formula:  # type: ignore[union-attr]
+            if a.formula != b.formula:
                 return False
-            a, b = a.next, b.next  # type: ignore[union-attr]
+            a, b = a.next, b.next
             if a is None or b is None:
                 return a is b
 
@@ -172,7 +172,9 @@ class Intention:
         return Intention(self.iid, (*self.ims, im))
 
     def __eq__(self, other: object) -> bool:
-        return self is other or (type(other) is Intention and self.iid == other.iid and self.ims == other.ims)
+        return self is other or (
+            type(other) is Intention and self.iid == other.iid and self.ims == other.ims
+        )
 
     def __hash__(self) -> int:
         h = self._hash
@@ -196,7 +198,9 @@ class Event:
 
     def __eq__(self, other: object) -> bool:
         return self is other or (
-            type(other) is Event and self.trigger == other.trigger and self.intention == other.intention
+            type(other) is Event
+            and self.trigger == other.trigger
+            and self.intention == other.intention
         )
 
     def __hash__(self) -> int:
@@ -353,7 +357,7 @@ class AgentState:
 
     def replace(self, **changes: Any) -> AgentState:
         """A copy with some fields changed."""
-        fields = {
+        fields: dict[str, Any] = {
             "config": self.config,
             "plans": self.plans,
             "beliefs": self.beliefs,
@@ -387,7 +391,12 @@ class AgentState:
     def idle(self) -> bool:
         """Nothing to do now or later: no events, intentions, pending actions or messages."""
         return not (
-            self.events or self.running or self.pending or self.waiting or self.mailbox or self.feedback
+            self.events
+            or self.running
+            or self.pending
+            or self.waiting
+            or self.mailbox
+            or self.feedback
         )
 
     def _key(self) -> tuple[object, ...]:

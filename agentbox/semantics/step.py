@@ -17,7 +17,9 @@ from agentbox.semantics.state import AgentState, Event, Intention, Message, Pend
 
 if TYPE_CHECKING:
     from agentbox.semantics.logic import Query
+    from agentbox.semantics.pmap import PMap
     from agentbox.semantics.program import AgentConfig, CompiledPlan, PlanLibrary
+    from agentbox.semantics.rules import Option
 
 __all__ = ["RULE_NAMES", "Failure", "Step", "Transition", "rule_names"]
 
@@ -65,16 +67,29 @@ def rule_names(fired: int) -> tuple[str, ...]:
 
 class Failure:
     """A failure the cycle handled: Jason's error atom, its message and where it happened;
-    ``dropped`` when no ``-!g`` plan could handle it and the intention was dropped."""
+    ``dropped`` when no ``-!g`` plan could handle it and the intention was dropped.
 
-    __slots__ = ("dropped", "kind", "location", "message", "trigger")
+    ``context`` names the plan when the error came from checking a plan's trigger or context
+    for the event ``trigger``: that plan was not applicable (Jason logs the error and goes on),
+    nothing was dropped."""
 
-    def __init__(self, kind: str, message: str, location: str | None, trigger: str, dropped: bool) -> None:
+    __slots__ = ("context", "dropped", "kind", "location", "message", "trigger")
+
+    def __init__(
+        self,
+        kind: str,
+        message: str,
+        location: str | None,
+        trigger: str,
+        dropped: bool,
+        context: str | None = None,
+    ) -> None:
         self.kind = kind
         self.message = message
         self.location = location
         self.trigger = trigger
         self.dropped = dropped
+        self.context = context
 
     def __repr__(self) -> str:
         where = f" at {self.location}" if self.location else ""
@@ -182,6 +197,17 @@ class Step:
     waiting: tuple[Waiting, ...]
     mailbox: tuple[Message, ...]
     feedback: tuple[tuple[int, bool, str], ...]
+    clock: int  # the agent's clock, in milliseconds
+    rng: int  # the state of its random number generator
+    msg_seq: int  # the number of the last message it sent
+    stopped: bool  # it ran .stopMAS
+    heap: PMap[int, Any]  # the objects of .set, .queue and .map
+    # the record of the cycle: what was selected and run
+    event: Event | None
+    option: Option | None
+    intention: int | None
+    selected: Intention | None
+    formula: Any
     fired: int
     actions: tuple[Struct, ...]
     added: tuple[Struct, ...]
@@ -244,7 +270,9 @@ class Step:
             setattr(c, name, v)
         from agentbox.semantics.logic import Query
 
-        c.query = Query(self.beliefs, self.config.query_actions, self.config.functions, self.config.max_depth)
+        c.query = Query(
+            self.beliefs, self.config.query_actions, self.config.functions, self.config.max_depth
+        )
         c.query.step = c
         return c
 

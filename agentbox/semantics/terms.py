@@ -16,7 +16,7 @@ unify with ``p[a]``.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from typing import Any, Protocol
 
 from agentbox.lang.ast import (
@@ -65,9 +65,14 @@ def is_fresh(name: str) -> bool:
 
 class Evaluator(Protocol):
     """What :func:`resolve` needs to call functions (``math.sqrt(X)``, ``.count(b(_))``, user
-    functions registered with ``register_function``)."""
+    functions registered with ``register_function``).
+
+    A function is called once its arguments are ground, or at once when ``takes_unground``
+    says it accepts free variables (``.count(b(_))`` counts whatever unifies)."""
 
     def function(self, name: str, arity: int) -> Callable[[tuple[Term, ...]], Term] | None: ...
+
+    def takes_unground(self, name: str, arity: int) -> bool: ...
 
 
 # ---- reading bindings -----------------------------------------------------------------------
@@ -76,11 +81,11 @@ class Evaluator(Protocol):
 def deref(t: Term, s: Subst) -> Term:
     """The term a variable stands for (itself when unbound), following chains of bindings."""
     while type(t) is Var:
-        v = s.get(t.name)  # type: ignore[attr-defined]
+        v = s.get(t.name)
         if v is None:
             return t
-        if t.annots or t.negated or t.ns is not None:  # type: ignore[attr-defined]
-            return _decorate(v, t, s)  # type: ignore[arg-type]
+        if t.annots or t.negated or t.ns is not None:
+            return _decorate(v, t, s)
         t = v
     return t
 
@@ -90,7 +95,7 @@ def _decorate(value: Term, var: Var, s: Subst) -> Term:
     value = deref(value, s)
     if type(value) is not Struct:
         return value
-    v: Struct = value  # type: ignore[assignment]
+    v: Struct = value
     annots = v.annots
     if var.annots:
         annots = sorted_annots((*v.annots, *var.annots))
@@ -139,7 +144,9 @@ def resolve(t: Term, s: Subst, ev: Evaluator | None = None) -> Term:
             ns = resolve(ns, s, ev)
         if ev is not None and "." in st.functor and not annots:
             f = ev.function(st.functor, len(args))
-            if f is not None and all(a.ground for a in args):
+            if f is not None and (
+                all(a.ground for a in args) or ev.takes_unground(st.functor, len(args))
+            ):
                 return f(args)
         return Struct(st.functor, args, annots, st.negated, ns, st.loc)
     if tt is ListTerm:
@@ -157,7 +164,7 @@ def resolve(t: Term, s: Subst, ev: Evaluator | None = None) -> Term:
     if tt is UnaryMinus:
         operand = resolve(t.operand, s, ev)  # type: ignore[attr-defined]
         if type(operand) is Number:
-            return Number(-operand.value, t.loc)  # type: ignore[attr-defined]
+            return Number(-operand.value, t.loc)
         return UnaryMinus(operand, t.loc)
     if tt is RelExpr:
         r: RelExpr = t  # type: ignore[assignment]
@@ -183,7 +190,7 @@ def arith_value(t: Term, s: Subst, ev: Evaluator | None = None) -> int | float:
     """The numeric value of an arithmetic term, or a ``ReasoningError`` naming what is wrong."""
     v = resolve(t, s, ev)
     if type(v) is Number:
-        return v.value  # type: ignore[attr-defined,no-any-return]
+        return v.value
     if not v.ground:
         from agentbox.lang.printer import format_term
 
@@ -222,7 +229,8 @@ def _arith(op: ArithOp, x: int | float, y: int | float) -> int | float:
             return int(math.fmod(a, b))
         # POW
         if type(x) is int and type(y) is int and y >= 0:
-            return x**y
+            exact: int = x**y
+            return exact
         return float(x) ** y
     except OverflowError:
         return math.inf
@@ -304,7 +312,7 @@ def _unify(a: Term, b: Term, s: Subst, ev: Evaluator | None) -> bool:
             return _unify_expr(b, a, s, ev)
         return False
     if ta is String:
-        return tb is String and a.value == b.value  # type: ignore[attr-defined,no-any-return]
+        return tb is String and a.value == b.value  # type: ignore[attr-defined]
     if ta is ListTerm:
         if tb is not ListTerm:
             return False
@@ -328,7 +336,7 @@ def _occurs_ok(name: str, t: Term, s: Subst) -> bool:
     if tt is Var:
         t = deref(t, s)
         if type(t) is Var:
-            return t.name != name  # type: ignore[attr-defined,no-any-return]
+            return t.name != name
         return _occurs_ok(name, t, s)
     if tt is Struct:
         return all(_occurs_ok(name, x, s) for x in t.args) and all(  # type: ignore[attr-defined]
@@ -343,7 +351,9 @@ def _occurs_ok(name: str, t: Term, s: Subst) -> bool:
     return True
 
 
-def _subset_annots(mine: tuple[Term, ...], theirs: tuple[Term, ...], s: Subst, ev: Evaluator | None) -> bool:
+def _subset_annots(
+    mine: tuple[Term, ...], theirs: tuple[Term, ...], s: Subst, ev: Evaluator | None
+) -> bool:
     """Each of ``mine`` unifies with some of ``theirs`` (the first that does, as Jason)."""
     for m in mine:
         for t in theirs:
@@ -382,7 +392,7 @@ def _unify_lists(a: ListTerm, b: ListTerm, s: Subst, ev: Evaluator | None) -> bo
         ra = deref(rest_a if rest_a is not None else _NIL, s)
         rb = deref(rest_b if rest_b is not None else _NIL, s)
         if type(ra) is ListTerm and type(rb) is ListTerm:
-            a, b = ra, rb  # type: ignore[assignment]
+            a, b = ra, rb
             continue
         return _unify(ra, rb, s, ev)
 
@@ -396,7 +406,7 @@ def _unify_expr(expr: Term, other: Term, s: Subst, ev: Evaluator | None) -> bool
     if type(value) is Number:
         other_value = resolve(other, s, ev)
         if type(other_value) is Number:
-            return value.value == other_value.value  # type: ignore[attr-defined,no-any-return]
+            return value.value == other_value.value
         if type(other_value) is Var:
             return _unify(other_value, value, s, ev)
         return False
@@ -469,7 +479,7 @@ def substitute(t: Term, mapping: dict[str, Term]) -> Term:
                 return v
             return Var(v.name, sorted_annots(annots), v.negated, v.ns, v.loc)
         if type(new) is Var and (v.annots or v.negated or v.ns is not None):
-            return Var(new.name, sorted_annots(annots), v.negated, v.ns, v.loc)  # type: ignore[attr-defined]
+            return Var(new.name, sorted_annots(annots), v.negated, v.ns, v.loc)
         return new
     if tt is Struct:
         st: Struct = t  # type: ignore[assignment]

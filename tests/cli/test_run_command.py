@@ -57,24 +57,10 @@ def assert_clean(r: subprocess.CompletedProcess[str]) -> None:
     assert "Traceback" not in r.stderr and "Traceback" not in r.stdout, r.stderr
 
 
-# Under ``python -m agentbox.cli`` the module runs as __main__, so agentbox.runtime.commands
-# raises agentbox.cli.BadInput, a different class from the __main__.BadInput that main() catches:
-# every "bad input" becomes an internal error. Each such test runs both ways.
-VIA = pytest.mark.parametrize(
-    "via",
-    [
-        "entry",
-        pytest.param(
-            "module",
-            marks=pytest.mark.xfail(
-                strict=True,
-                reason="python -m agentbox.cli: BadInput raised by agentbox.runtime.commands is "
-                "agentbox.cli.BadInput, not the __main__.BadInput main() catches, so bad input "
-                "exits 70 'internal error: BadInput: ...' instead of 2",
-            ),
-        ),
-    ],
-)
+# Bad input is reported with status 2 both through the console script's entry point and under
+# ``python -m agentbox.cli`` (where the module runs as __main__: BadInput lives in
+# agentbox.errors, so it is the same class either way). Each such test runs both ways.
+VIA = pytest.mark.parametrize("via", ["entry", "module"])
 
 
 # ---- single agents ------------------------------------------------------------------------------
@@ -190,22 +176,12 @@ def test_failure_code_annotation_names_the_failed_formula(tmp_path: Path) -> Non
     assert of("code", r.stdout) == ["test_goal_failed: missing(5)"]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="agentbox prints a relational expression without parentheses (5 > 10); Jason's "
-    "BinaryStructure.toString writes (5 > 10)",
-)
 def test_relational_expression_prints_in_parentheses(tmp_path: Path) -> None:
     write(tmp_path, "code.asl", "!g(5).\n+!g(N) <- N > 10.\n-!g(N)[code(C)] <- .print(C).\n")
     r = agentbox("code.asl", cwd=tmp_path)
     assert of("code", r.stdout) == ["(5 > 10)"]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason='agentbox annotates a failed .fail with error_msg(".fail failed"); Jason\'s .fail returns '
-    'false and ExecInt adds createBasicErrorAnnots("ia_failed", ""), i.e. error_msg("")',
-)
 def test_error_msg_of_a_plain_fail_is_empty(tmp_path: Path) -> None:
     write(tmp_path, "m.asl", '!g.\n+!g <- .fail.\n-!g[error_msg(M)] <- .print("msg=[", M, "]").\n')
     r = agentbox("m.asl", cwd=tmp_path)
@@ -229,13 +205,6 @@ def test_failure_inside_a_failure_plan_goes_below_the_failed_goal(tmp_path: Path
     assert (r.returncode, of("ff", r.stdout)) == (0, ["handling_h", "handling_g"])
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="a failure in a failure plan whose goal is not directly below it (here -!h runs on top "
-    "of +!k, +!h, +!g) is handled by the same -!h plan again, forever: "
-    "rules._find_event_for_failure stops skipping at the first plan that is not h's (+!k) "
-    "instead of skipping down to h and past it, as Jason's Intention.findEventForFailure does",
-)
 def test_failure_inside_a_failure_plan_above_sub_goals(tmp_path: Path) -> None:
     # Jason: the failure of -!h looks below +!h: +!g has no -!g plan, so the intention is
     # dropped (exit 1) after one "handling".
@@ -337,12 +306,6 @@ def test_two_agents_tell_achieve_and_ask(tmp_path: Path, order: tuple[str, str])
     )
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="askOne whose content has an anonymous variable (price(pear,_)) is answered with the _ "
-    "unbound: agentbox prints price(pear,_)[source(alice)]; Jason's answer binds it: "
-    "price(pear,5)[source(alice)]",
-)
 def test_ask_one_with_an_anonymous_variable(tmp_path: Path) -> None:
     write(
         tmp_path,
@@ -354,13 +317,6 @@ def test_ask_one_with_an_anonymous_variable(tmp_path: Path) -> None:
     assert of("bob", r.stdout) == ["price(pear,5)[source(alice)]"]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="an askOne with a timeout (fifth argument) always answers timeout: cycle.reason runs "
-    "start_cycle, which jumps the logical clock to the earliest deadline when the mailbox is "
-    "empty, before it adds the messages delivered for this cycle, so the wait expires as the "
-    "answer arrives",
-)
 def test_ask_with_a_timeout_gets_the_answer(tmp_path: Path) -> None:
     write(tmp_path, "a.asl", "!w.\n+!w <- .send(b, askOne, v(X), A, 5000); .print(A).\n")
     write(tmp_path, "b.asl", "v(1).\n")
@@ -368,12 +324,6 @@ def test_ask_with_a_timeout_gets_the_answer(tmp_path: Path) -> None:
     assert (r.returncode, of("a", r.stdout)) == (0, ["v(1)[source(b)]"])
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="the answer to an asynchronous askOne (no fourth argument) is dropped (messages.py: 'an "
-    "answer nobody waits for'); in Jason only replies to synchronous asks (msg id prefix) are "
-    "ignored, so the tell answer adds v(1)[source(alice)] with its +v event",
-)
 def test_asynchronous_ask_answer_is_a_tell(tmp_path: Path) -> None:
     write(
         tmp_path,
@@ -388,12 +338,6 @@ def test_asynchronous_ask_answer_is_a_tell(tmp_path: Path) -> None:
     assert (r.returncode, of("bob", r.stdout)) == (0, ["got 1 from alice"])
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason=".send to an agent that does not exist prints a line on stderr and goes on; in Jason "
-    "sendMsg throws ReceiverNotFoundException (a JasonException), so the goal fails with "
-    "error(receiver_not_found)",
-)
 def test_send_to_an_unknown_agent_fails_the_goal(tmp_path: Path) -> None:
     write(
         tmp_path,
@@ -650,12 +594,6 @@ def test_logical_clock_does_not_sleep(tmp_path: Path) -> None:
     assert time.monotonic() - start < 30  # a minute of logical time, nowhere near in wall time
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="--realtime does not make .wait use the wall clock: the clock still jumps to the next "
-    "deadline when only waiting intentions are left (rules.start_cycle), so the run ends at once "
-    "and the second waits finish out of order ('250 waited 500' before '300 waited 300')",
-)
 def test_realtime_wait_takes_wall_time_in_deadline_order(tmp_path: Path) -> None:
     write(tmp_path, "w.asl", WAITS)
     start = time.monotonic()
@@ -706,11 +644,6 @@ def test_wait_for_a_condition(tmp_path: Path) -> None:
     assert (r.returncode, of("wc", r.stdout)) == (0, ["got 5"])
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason=".wait(Condition, Timeout) goes on when the timeout passes; Jason's .wait fails then "
-    "(generateGoalDeletion with error(wait_timeout)) unless a third argument is given",
-)
 def test_wait_timeout_fails_the_goal(tmp_path: Path) -> None:
     write(
         tmp_path,
@@ -721,11 +654,6 @@ def test_wait_timeout_fails_the_goal(tmp_path: Path) -> None:
     assert of("wt", r.stdout) == ["wait_timeout"]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason=".wait(Condition, Timeout, Elapsed) leaves Elapsed unbound; Jason unifies it with the "
-    "time waited (ms) and does not fail on the timeout",
-)
 def test_wait_with_elapsed_time(tmp_path: Path) -> None:
     write(
         tmp_path,
@@ -1006,23 +934,12 @@ def test_bad_targets(tmp_path: Path, via: str) -> None:
     assert_bad_input(agentbox("a.asl", "--scenario", "x", cwd=tmp_path, via=via), "--scenario")
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="--trace into a folder that does not exist runs the whole program, then fails writing "
-    "the file: 'internal error: FileNotFoundError', exit 70, instead of bad input (exit 2)",
-)
 def test_trace_into_a_missing_folder_is_bad_input(tmp_path: Path) -> None:
     write(tmp_path, "hello.asl", '!start.\n+!start <- .print("hello world.").\n')
     r = agentbox("hello.asl", "--trace", "no/such/folder/t.json", cwd=tmp_path, via="entry")
     assert_bad_input(r, "no/such/folder")
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="an internal action usable only in a body (.my_name) in a plan context raises "
-    "ReasoningError out of the cycle: 'internal error' with exit 70; Jason evaluates any "
-    "internal action in a context (and at worst the plan is not applicable)",
-)
 def test_internal_action_in_a_context(tmp_path: Path) -> None:
     write(tmp_path, "me.asl", "!hi.\n+!hi : .my_name(Me) <- .print(Me).\n")
     r = agentbox("me.asl", cwd=tmp_path)

@@ -78,33 +78,48 @@ def test_count_before_options_and_java_classes(tmp_path: Path) -> None:
     assert mas.environment is None
 
 
+def test_source_paths_and_every_option_form(tmp_path: Path) -> None:
+    mas = parse_mas2j(
+        write(
+            tmp_path,
+            "p.mas2j",
+            """MAS p {
+    infrastructure: Local(x, [1, "two"])
+    environment: e.Env(f(1), [a, b], "s")
+    agents: a src/ag.asl [goals=go, nrcbp=2]; b ./lib/b; c "c.asl" #2 at "h";
+    classpath: "x.jar"; "y.jar";
+    directives: d1 = my.D; d2 = my.E(3);
+}""",
+        )
+    )
+    assert mas.environment == "e.Env" and mas.environment_args == ("f(1)", "[a, b]", "s")
+    a, b, c = mas.agents
+    assert (a.source, a.options) == ("src/ag.asl", (("goals", "go"), ("nrcbp", "2")))
+    assert b.source == "./lib/b" and (c.source, c.count) == ("c.asl", 2)
+
+
 @pytest.mark.parametrize(
     "text, words",
     [
-        ("agents: a;", ":1: a .mas2j file starts with 'MAS name {'"),
-        ("MAS {\n agents: a; }", ":1: expected the name of the MAS"),
-        pytest.param(
-            "MAS m {\n  agents: a;\n  bogus: x;\n}",
-            ":3:",
-            marks=pytest.mark.xfail(
-                strict=True,
-                reason="an unknown section after agents: is read as an agent 'bogus' with source "
-                "'x' (the ':' is skipped); Jason's mas2j grammar rejects it",
-            ),
-        ),
-        pytest.param(
+        ("agents: a;", ":1:1: a .mas2j file starts with 'MAS name {'"),
+        ("MAS {\n agents: a; }", ":1:5: expected the name of the MAS"),
+        # Jason's grammar: an unknown section is an error, wherever it is
+        ("MAS m {\n  agents: a;\n  bogus: x;\n}", ":3:3: expected an agent or a section"),
+        (
             "MAS m {\n  infrastructure: Centralised\n  bogus: x;\n  agents: a;\n}",
-            ":3:",
-            marks=pytest.mark.xfail(
-                strict=True,
-                reason="an unknown section after a skipped section (infrastructure) is swallowed "
-                "silently with it; Jason's mas2j grammar rejects it",
-            ),
+            ":3:3: expected a section",
         ),
-        ("MAS m {\n  agents: a #;\n}", ":2: expected a number after '#'"),
+        ("MAS m {\n  agents: a b c;\n}", ":2:15: unexpected 'c' in the declaration of agent 'a'"),
+        (
+            "MAS m {\n  agents: a;\n  classpath: x;\n}",
+            ":3:14: expected a string (a path) in classpath",
+        ),
+        ("MAS m {\n  environment: E(1,\n  agents: a;\n}", ":3:9: expected ')', found ':'"),
+        ("MAS m {\n  agents: a #;\n}", ":2:14: expected a number after '#'"),
         ("MAS m {\n  infrastructure: Centralised\n}", "declares no agents"),
-        ("MAS m {\n  agents: a;\n", "expected '}'"),
-        ("MAS m {\n  agents: a ~ b;\n}", ":2: unexpected character '~'"),
+        ("MAS m {\n  agents: a;\n", ":2:13: expected '}'"),
+        ("MAS m {\n  agents: a ~ b;\n}", ":2:13: unexpected character '~'"),
+        ("MAS m {\n  agents: a;\n} x", ":3:3: unexpected 'x' after the end of the MAS"),
     ],
 )
 def test_errors_are_located(tmp_path: Path, text: str, words: str) -> None:

@@ -141,12 +141,6 @@ def test_no_environment_keeps_beliefs_and_skips_idle_agents() -> None:
     assert Runner([agent]).env.__class__ is NoEnvironment  # the default
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="the runner docstring says messages sent in a round are delivered at the next, but "
-    "Runner._cycle delivers them at once, so an agent declared after the sender reads them in the "
-    "same round (b prints in round 1, before a's 'sent' in round 2)",
-)
 def test_messages_sent_in_a_round_arrive_in_the_next() -> None:
     a = Agent.from_source("!g. +!g <- .send(b, tell, hi); .print(sent).", "a")
     b = Agent.from_source("+hi[source(S)] <- .print(hi, from, S).", "b")
@@ -159,12 +153,43 @@ def test_messages_sent_in_a_round_arrive_in_the_next() -> None:
     assert [c for c in cycles if c[2]] == [("a", 2, ("sent",)), ("b", 1, ("hifroma",))]
 
 
-def test_send_to_an_unknown_agent_is_reported() -> None:
+def test_send_to_an_unknown_agent_fails_the_goal() -> None:
+    # Jason: sendMsg throws ReceiverNotFoundException, the goal fails (error(receiver_not_found))
     a = Agent.from_source("!g. +!g <- .send(zed, tell, hi); .print(sent).", "a")
     result, out, err = run([a])
-    assert out == ["[a] sent"]
-    assert err == ["[a] .send: there is no agent called zed"]
-    assert not result.failed
+    assert out == []
+    assert len(err) == 1 and err[0].startswith("[a] Receiver 'zed' does not exist")
+    assert "intention dropped" in err[0]
+    assert result.failed
+
+
+def test_one_clock_for_all_agents_waits_wake_in_deadline_order() -> None:
+    # the clock jumps only when the whole system waits, to the earliest deadline of any agent:
+    # a's message (sent at 100 ms) reaches b before b's wait (200 ms) is over
+    a = Agent.from_source("!g. +!g <- .wait(100); .send(b, tell, early).", "a")
+    b = Agent.from_source("!g. +!g <- .wait(200); ?early[source(S)]; .print(S).", "b")
+    result, out, err = run([a, b])
+    assert (result.reason, out, err) == ("idle", ["[b] a"], [])
+    assert result.rounds < 20  # the waits cost no rounds
+
+
+def test_realtime_waits_take_wall_time() -> None:
+    import time
+
+    a = Agent.from_source("!g. +!g <- .wait(150); .print(done).", "a")
+    start = time.monotonic()
+    result, out, _ = run([a], realtime=True)
+    assert (result.reason, out) == ("idle", ["[a] done"])
+    assert time.monotonic() - start >= 0.15
+    assert result.rounds < 50  # slept, not spun
+
+
+def test_an_error_in_a_context_is_reported_and_the_plan_not_applicable() -> None:
+    a = Agent.from_source("!g. +!g : X = math.floor(a) <- .print(X). +!g <- .print(other).", "a")
+    result, out, err = run([a])
+    assert out == ["[a] other"] and not result.failed
+    (line,) = err
+    assert line.startswith("[a] math.floor") and "(plan p0 at <a>:1): not applicable to +!g" in line
 
 
 def test_max_cycles() -> None:
@@ -230,8 +255,8 @@ def test_environment_errors_end_the_run_with_a_message() -> None:
         ("update", "update(): ZeroDivisionError"),
         ("percepts", "percepts(a): KeyError"),
         ("execute", "execute(a, move): RuntimeError: motor on fire"),
-        ("not-ground", "not a ground literal"),
-        ("not-a-term", "not a ground literal"),
+        ("not-ground", "not a ground literal: p(X)"),  # AgentSpeak text, not a Python repr
+        ("not-a-term", "not a ground literal: 'p'"),
     ):
         agent = Agent.from_source("!g. +!g <- move.", "a")
         result, _, _ = run([agent], Broken(where))

@@ -170,7 +170,10 @@ def test_subgoal_binds_variables_of_the_caller() -> None:
 
 
 def test_tail_recursion_keeps_the_stack_flat() -> None:
-    r = run("!count(0). +!count(N) : N < 500 <- !count(N + 1). +!count(N) <- .print(N).", max_cycles=2000)
+    r = run(
+        "!count(0). +!count(N) : N < 500 <- !count(N + 1). +!count(N) <- .print(N).",
+        max_cycles=2000,
+    )
     assert r.outputs == ["500"]
     assert max(len(i.ims) for s in r.states for i in s.intentions()) <= 1
 

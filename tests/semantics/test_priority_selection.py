@@ -42,7 +42,11 @@ def test_a_behaviour_priority_belief_overrides_the_order() -> None:
 
 
 def test_python_order_applies_when_the_agent_states_none() -> None:
-    r = run(THREE, selection=PrioritySelection(order=["health", "safety", "movement"]), percepts=percepts)
+    r = run(
+        THREE,
+        selection=PrioritySelection(order=["health", "safety", "movement"]),
+        percepts=percepts,
+    )
     assert r.outputs == ["health", "safety", "movement"]
 
 
@@ -91,7 +95,10 @@ def test_priority_reads_only_one_argument_category_beliefs() -> None:
 def test_the_authors_reading_lets_the_mission_note_lift_navigate() -> None:
     authors = PrioritySelection(functor_only=True)
     assert authors.name == "authors"
-    src = NOTE.replace("movement(waypoint).", "movement(waypoint). behaviour_priority([mission, movement, navigation]).")
+    src = NOTE.replace(
+        "movement(waypoint).",
+        "movement(waypoint). behaviour_priority([mission, movement, navigation]).",
+    )
     r = run(src, selection=authors)
     # mission(navigate,[d]) makes !navigate a mission event, above movement
     assert r.outputs == ["navigation", "movement"]

@@ -32,10 +32,9 @@ from agentbox.semantics.stdlib.terms import (
     check_arity,
     number_value,
     show,
-    unify_checked,
     wrong_argument,
 )
-from agentbox.semantics.terms import Subst, resolve
+from agentbox.semantics.terms import Subst, resolve, unify
 
 __all__ = ["EPOCH", "FALLBACK_SEED", "next_double", "next_int", "splitmix64"]
 
@@ -116,7 +115,7 @@ def _random_gen(
             if choices is None
             else choices[next_int(q.step, len(choices))]
         )
-        s1 = unify_checked(target, value, s, q)
+        s1 = unify(target, value, s, q)
         if s1 is not None:
             yield s1
 
@@ -159,7 +158,7 @@ def _now(q: Query) -> datetime:
 
 def _unify_all(pairs: list[tuple[Term, int]], s: Subst, q: Query) -> Iterator[Subst]:
     for arg, value in pairs:
-        s1 = unify_checked(arg, Number(value), s, q)
+        s1 = unify(arg, Number(value), s, q)
         if s1 is None:
             return iter(())
         s = s1

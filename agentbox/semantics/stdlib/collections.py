@@ -29,7 +29,7 @@ Printing: ``format_term`` shows the reference (``'$set'(0)``); :func:`show_objec
 from __future__ import annotations
 
 import bisect
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from typing import Any
 
 from agentbox.lang.ast import ListTerm, Number, Struct, Term, Var, atom
@@ -44,10 +44,9 @@ from agentbox.semantics.stdlib.terms import (
     object_kind,
     plain_text,
     show,
-    unify_checked,
     wrong_argument,
 )
-from agentbox.semantics.terms import Subst, resolve
+from agentbox.semantics.terms import Subst, resolve, unify
 
 __all__ = [
     "format_with_heap",
@@ -187,13 +186,14 @@ def show_object(t: Term, heap: Any) -> str | None:
     return "[" + ", ".join(inner) + "]"
 
 
-def format_with_heap(t: Term, heap: Any) -> str:
-    """``format_term(t)`` with every object reference inside replaced by the object's text."""
+def format_with_heap(t: Term, heap: Any, text: Callable[[Term], str] = format_term) -> str:
+    """``text(t)`` (``format_term`` by default) with every object reference inside replaced by
+    the object's text."""
     direct = show_object(t, heap)
     if direct is not None:
         return direct
-    if t.ground and not _has_ref(t):
-        return format_term(t)
+    if not _has_ref(t):
+        return text(t)
     texts: dict[str, str] = {}
 
     def swap(x: Term) -> Term:
@@ -218,10 +218,10 @@ def format_with_heap(t: Term, heap: Any) -> str:
             )
         return x
 
-    text = format_term(swap(t))
+    out = text(swap(t))
     for key, shown in texts.items():
-        text = text.replace("'" + key + "'", shown)
-    return text
+        out = out.replace("'" + key + "'", shown)
+    return out
 
 
 def _has_ref(t: Term) -> bool:
@@ -240,7 +240,7 @@ def _one(s: Subst | None) -> Iterator[Subst]:
 
 def _each(pattern: Term, candidates: Iterable[Term], s: Subst, q: Query) -> Iterator[Subst]:
     for c in candidates:
-        s1 = unify_checked(pattern, c, s, q)
+        s1 = unify(pattern, c, s, q)
         if s1 is not None:
             yield s1
 
@@ -254,7 +254,7 @@ def _set_arg(name: str, args: tuple[Term, ...], s: Subst, q: Query) -> tuple[Ter
     t = resolve(args[0], s, q)
     if type(t) is Var:
         ref = _new(q, name, ("set", ()))
-        s1 = unify_checked(t, ref, s, q)
+        s1 = unify(t, ref, s, q)
         assert s1 is not None
         return ref, s1
     return _the(name, "set", args, s, q), s
@@ -267,7 +267,7 @@ def set_create(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     t = resolve(args[0], s, q)
     if type(t) is not Var:
         return iter(())
-    return _one(unify_checked(t, _new(q, ".set.create", ("set", ())), s, q))
+    return _one(unify(t, _new(q, ".set.create", ("set", ())), s, q))
 
 
 def _set_update(
@@ -357,7 +357,7 @@ def set_copy(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     """``.set.copy(+S, ?C)``: C is a new set with the members of S."""
     check_arity(".set.copy", args, 2)
     ref = _the(".set.copy", "set", args, s, q)
-    return _one(unify_checked(_new(q, ".set.copy", _get(q, ref)), args[1], s, q))
+    return _one(unify(_new(q, ".set.copy", _get(q, ref)), args[1], s, q))
 
 
 @internal_action(".set.to_list")
@@ -365,7 +365,7 @@ def set_to_list(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     """``.set.to_list(+S, ?L)``: L is the list of S's members, sorted."""
     check_arity(".set.to_list", args, 2)
     ref = _the(".set.to_list", "set", args, s, q)
-    return _one(unify_checked(args[1], ListTerm(_get(q, ref)[1]), s, q))
+    return _one(unify(args[1], ListTerm(_get(q, ref)[1]), s, q))
 
 
 # ---- queues -----------------------------------------------------------------------------------
@@ -381,9 +381,7 @@ def queue_create(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     if type(t) is not Var:
         return iter(())
     priority = len(args) == 2 and plain_text(resolve(args[1], s, q)) == "priority"
-    return _one(
-        unify_checked(t, _new(q, ".queue.create", ("pqueue" if priority else "queue", ())), s, q)
-    )
+    return _one(unify(t, _new(q, ".queue.create", ("pqueue" if priority else "queue", ())), s, q))
 
 
 def _offer(tag: str, items: tuple[Term, ...], new: Iterable[Term]) -> tuple[Term, ...]:
@@ -434,7 +432,7 @@ def queue_head(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     items = _get(q, ref)[1]
     if not items:
         return iter(())
-    return _one(unify_checked(args[1], items[0], s, q))
+    return _one(unify(args[1], items[0], s, q))
 
 
 @internal_action(".queue.remove")
@@ -447,7 +445,7 @@ def queue_remove(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     if not items:
         return iter(())
     _put(q, ref, (tag, items[1:]))
-    return _one(unify_checked(args[1], items[0], s, q))
+    return _one(unify(args[1], items[0], s, q))
 
 
 @internal_action(".queue.clear")
@@ -464,7 +462,7 @@ def queue_copy(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     """``.queue.copy(+Q, ?C)``: C is a new queue of the same kind with Q's members."""
     check_arity(".queue.copy", args, 2)
     ref = _the(".queue.copy", "queue", args, s, q)
-    return _one(unify_checked(args[1], _new(q, ".queue.copy", _get(q, ref)), s, q))
+    return _one(unify(args[1], _new(q, ".queue.copy", _get(q, ref)), s, q))
 
 
 @internal_action(".queue.to_list")
@@ -472,7 +470,7 @@ def queue_to_list(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]
     """``.queue.to_list(+Q, ?L)``: L is the list of Q's members, head first."""
     check_arity(".queue.to_list", args, 2)
     ref = _the(".queue.to_list", "queue", args, s, q)
-    return _one(unify_checked(args[1], ListTerm(_get(q, ref)[1]), s, q))
+    return _one(unify(args[1], ListTerm(_get(q, ref)[1]), s, q))
 
 
 # ---- maps -------------------------------------------------------------------------------------
@@ -484,7 +482,7 @@ def _map_arg(name: str, args: tuple[Term, ...], s: Subst, q: Query) -> tuple[Ter
     t = resolve(args[0], s, q)
     if type(t) is Var:
         ref = _new(q, name, ("map", ()))
-        s1 = unify_checked(t, ref, s, q)
+        s1 = unify(t, ref, s, q)
         assert s1 is not None
         return ref, s1
     return _the(name, "map", args, s, q), s
@@ -509,7 +507,7 @@ def map_create(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     t = resolve(args[0], s, q)
     if type(t) is not Var:
         return iter(())
-    return _one(unify_checked(t, _new(q, ".map.create", ("map", ())), s, q))
+    return _one(unify(t, _new(q, ".map.create", ("map", ())), s, q))
 
 
 @internal_action(".map.put")
@@ -539,9 +537,9 @@ def map_get(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     i = _find(entries, resolve(args[1], s, q))
     if i < 0:
         if len(args) == 4:
-            return _one(unify_checked(args[2], resolve(args[3], s, q), s, q))
+            return _one(unify(args[2], resolve(args[3], s, q), s, q))
         return iter(())
-    return _one(unify_checked(args[2], entries[i][1], s, q))
+    return _one(unify(args[2], entries[i][1], s, q))
 
 
 @internal_action(".map.key")
@@ -571,7 +569,7 @@ def map_remove(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     if i < 0:
         return iter(())
     _put(q, ref, ("map", entries[:i] + entries[i + 1 :]))
-    return _one(unify_checked(args[2], entries[i][1], s, q))
+    return _one(unify(args[2], entries[i][1], s, q))
 
 
 @internal_action(".map.clear")
@@ -588,4 +586,4 @@ def map_copy(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     """``.map.copy(+M, ?C)``: C is a new map with M's entries."""
     check_arity(".map.copy", args, 2)
     ref = _the(".map.copy", "map", args, s, q)
-    return _one(unify_checked(_new(q, ".map.copy", _get(q, ref)), args[1], s, q))
+    return _one(unify(_new(q, ".map.copy", _get(q, ref)), args[1], s, q))

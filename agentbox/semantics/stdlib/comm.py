@@ -1,12 +1,14 @@
 """Communication and identity: ``.send``, ``.broadcast``, ``.my_name``.
 
 Messages leave the agent in the transition (``Transition.sent``); the runtime delivers them.
-A broadcast is sent to ``"*"`` and the runtime gives it to every other agent.
+A broadcast is sent to ``"*"`` and the runtime gives it to every other agent. When the agent
+knows the names of the agents of its system (``AgentConfig.agents``, set by the runner), a
+``.send`` to any other name fails with ``error(receiver_not_found)``, as in Jason.
 """
 
 from __future__ import annotations
 
-from agentbox.lang.ast import ListTerm, Number, Struct, Term, atom
+from agentbox.lang.ast import ListTerm, Number, String, Struct, Term, atom
 from agentbox.semantics.calls import Call
 from agentbox.semantics.errors import ReasoningError
 from agentbox.semantics.messages import PERFORMATIVES, send
@@ -20,17 +22,21 @@ _ASKS = frozenset({"askOne", "askAll", "askHow"})
 
 def _receivers(t: Term) -> list[str]:
     if type(t) is ListTerm:
-        return [r for item in t.items for r in _receivers(item)]  # type: ignore[attr-defined]
-    if type(t) is Struct and not t.args:  # type: ignore[attr-defined]
-        return [t.functor]  # type: ignore[attr-defined]
+        return [r for item in t.items for r in _receivers(item)]
+    if type(t) is Struct and not t.args:
+        return [t.functor]
+    if type(t) is String:
+        return [t.value]
     from agentbox.lang.printer import format_term
 
-    raise ReasoningError("ia_failed", f".send: {format_term(t)} is not an agent name (or a list of names)")
+    raise ReasoningError(
+        "ia_failed", f".send: {format_term(t)} is not an agent name (or a list of names)"
+    )
 
 
 def _performative(t: Term) -> str:
-    if type(t) is Struct and not t.args and t.functor in PERFORMATIVES:  # type: ignore[attr-defined]
-        return t.functor  # type: ignore[attr-defined,no-any-return]
+    if type(t) is Struct and not t.args and t.functor in PERFORMATIVES:
+        return t.functor
     from agentbox.lang.printer import format_term
 
     raise ReasoningError(
@@ -39,27 +45,38 @@ def _performative(t: Term) -> str:
     )
 
 
-@body_action(".send")
+@body_action(".send", context=False)
 def send_action(call: Call) -> bool:
     """``.send(Receiver, Performative, Content)``; with a fourth argument, a question
     (``askOne``, ``askAll``, ``askHow``) waits for the answer and binds it; a fifth is a timeout
-    in milliseconds, after which the answer is ``timeout``."""
+    in milliseconds, after which the answer is ``timeout``. ``self`` is the agent itself."""
     args = call.args
     if len(args) < 3:
         raise ReasoningError("ia_failed", ".send needs a receiver, a performative and a content")
-    receivers = _receivers(args[0])
+    step = call.step
+    me = step.config.name
+    known = step.config.agents
+    receivers = [me if r == "self" else r for r in _receivers(args[0])]
     ilf = _performative(args[1])
     content = args[2]
-    ids = [send(call.step, r, ilf, content) for r in receivers]
-    if len(args) >= 4 and ilf in _ASKS:
+    synchronous = len(args) >= 4 and ilf in _ASKS
+    ids: list[str] = []
+    for r in receivers:
+        if known is not None and r not in known:
+            # Jason's sendMsg throws ReceiverNotFoundException (the messages before it are sent)
+            raise ReasoningError(
+                "receiver_not_found", f"Receiver '{r}' does not exist! Could not send {ilf} to it"
+            )
+        ids.append(send(step, r, ilf, content, sync=synchronous))
+    if synchronous and ids:
         until = 0
         if len(args) >= 5 and type(args[4]) is Number:
-            until = call.clock + int(args[4].value)  # type: ignore[attr-defined]
+            until = call.clock + int(args[4].value)
         call.suspend("answer", until, ids[0])
     return True
 
 
-@body_action(".broadcast")
+@body_action(".broadcast", context=False)
 def broadcast(call: Call) -> bool:
     """``.broadcast(Performative, Content)``: send to every other agent."""
     if len(call.args) != 2:

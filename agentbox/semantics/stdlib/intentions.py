@@ -8,6 +8,7 @@ the intentions waiting), as Jason's do on its ``Circumstance``.
 from __future__ import annotations
 
 from collections.abc import Iterator
+
 from agentbox.lang.ast import CodeTerm, Number, Struct, Term, Trigger, TriggerType, atom
 from agentbox.semantics.calls import Call
 from agentbox.semantics.errors import ReasoningError
@@ -24,14 +25,22 @@ def _goal_index(i: Intention, goal: Term, q: Query) -> int | None:
     """The lowest intended means of ``i`` for the achievement goal ``goal`` (None: none)."""
     for k, im in enumerate(i.ims):
         t = im.trigger
-        if t.type is TriggerType.ACHIEVE and t.is_addition and unify(goal, t.literal, {}, q) is not None:
+        if (
+            t.type is TriggerType.ACHIEVE
+            and t.is_addition
+            and unify(goal, t.literal, {}, q) is not None
+        ):
             return k
     return None
 
 
 def _event_is_goal(e: Event, goal: Term, q: Query) -> bool:
     t = e.trigger
-    return t.type is TriggerType.ACHIEVE and t.is_addition and unify(goal, t.literal, {}, q) is not None
+    return (
+        t.type is TriggerType.ACHIEVE
+        and t.is_addition
+        and unify(goal, t.literal, {}, q) is not None
+    )
 
 
 def drop_intentions_with(step: Step, goal: Term) -> None:
@@ -40,7 +49,9 @@ def drop_intentions_with(step: Step, goal: Term) -> None:
     step.running = tuple(i for i in step.running if _goal_index(i, goal, q) is None)
     step.waiting = tuple(w for w in step.waiting if _goal_index(w.intention, goal, q) is None)
     step.pending = tuple(p for p in step.pending if _goal_index(p.intention, goal, q) is None)
-    step.events = tuple(e for e in step.events if e.intention is None or _goal_index(e.intention, goal, q) is None)
+    step.events = tuple(
+        e for e in step.events if e.intention is None or _goal_index(e.intention, goal, q) is None
+    )
 
 
 def drop_desire(step: Step, goal: Term, call: Call | None) -> None:
@@ -56,8 +67,8 @@ def _one_goal(call: Call) -> Term:
     if len(call.args) != 1:
         raise ReasoningError("ia_failed", "expected one argument, the goal")
     g = call.args[0]
-    if type(g) is CodeTerm and isinstance(g.code, Trigger):  # type: ignore[attr-defined]
-        return g.code.literal  # type: ignore[attr-defined,no-any-return]
+    if type(g) is CodeTerm and isinstance(g.code, Trigger):
+        return g.code.literal
     return g
 
 
@@ -73,7 +84,7 @@ def drop_all_intentions(call: Call) -> bool:
     return True
 
 
-@body_action(".drop_intention")
+@body_action(".drop_intention", context=False)
 def drop_intention(call: Call) -> bool:
     """``.drop_intention(G)``: drop the intentions that have the goal ``G`` (without argument:
     the current intention)."""
@@ -194,47 +205,57 @@ def fail_goal(call: Call) -> bool:
 
 @body_action(".fail")
 def fail(call: Call) -> bool:
-    """``.fail``: the current plan fails (``error(ia_failed)``); ``.fail(error(E), ...)`` names
-    the error and any other annotations for the failure event."""
+    """``.fail``: the current plan fails (``error(ia_failed)`` and, as Jason's, an empty
+    ``error_msg``); ``.fail(error(E), ...)`` names the error. In a context it has no answer."""
+    if call.im is None:
+        return False
+    kind = "ia_failed"
     for a in call.args:
-        if type(a) is Struct and a.functor == "error" and len(a.args) == 1:  # type: ignore[attr-defined]
-            err = a.args[0]  # type: ignore[attr-defined]
-            raise ReasoningError(getattr(err, "functor", "ia_failed"), "")
-    return False
+        if type(a) is Struct and a.functor == "error" and len(a.args) == 1:
+            err = a.args[0]
+            kind = getattr(err, "functor", kind)
+            break
+    raise ReasoningError(kind, "")
 
 
-@body_action(".wait")
+@body_action(".wait", context=False)
 def wait(call: Call) -> bool:
     """``.wait(Ms)``: the intention waits ``Ms`` milliseconds of the agent's clock (logical by
     default, so runs are reproducible). ``.wait({+e})`` waits for an event unifying with
-    ``+e``, ``.wait(Condition)`` until a formula holds; both take an optional timeout."""
+    ``+e``, ``.wait(Condition)`` until a formula holds; both take an optional timeout, after
+    which the ``.wait`` fails (``error(wait_timeout)``), and with a third argument they do not
+    fail but bind it to the time waited in milliseconds (see ``rules._wake``)."""
     args = call.args
-    if not args:
-        raise ReasoningError("ia_failed", ".wait needs a time, an event or a condition")
+    if not args or len(args) > 3:
+        raise ReasoningError(
+            "ia_failed",
+            ".wait needs a time, an event or a condition (and a timeout and a variable)",
+        )
     first = args[0]
     timeout = 0
     if len(args) > 1:
         t = args[1]
         if type(t) is not Number:
             raise ReasoningError("ia_failed", ".wait's timeout must be a number of milliseconds")
-        timeout = int(t.value)  # type: ignore[attr-defined]
+        timeout = int(t.value)
     if type(first) is Number:
-        ms = int(first.value)  # type: ignore[attr-defined]
-        call.subst = call.subst
+        ms = int(first.value)
         call.suspend("wait", call.clock + max(ms, 0))
         return True
     until = call.clock + timeout if timeout else 0
-    event = first.as_trigger() if type(first) is CodeTerm else None  # type: ignore[attr-defined]
+    event = first.as_trigger() if type(first) is CodeTerm else None
     if event is not None:
         call.suspend("event", until, event)
         return True
-    if solve_first(first, call.subst, call.query) is not None:
+    answer = solve_first(first, call.subst, call.query)
+    if answer is not None:  # it holds already: go on with its bindings
+        call.subst = answer
         return True
     call.suspend("condition", until, first)
     return True
 
 
-@body_action(".suspend")
+@body_action(".suspend", context=False)
 def suspend(call: Call) -> bool:
     """``.suspend(G)``: the intentions that have ``G`` wait until ``.resume(G)``; without
     argument, the current intention."""
@@ -336,7 +357,7 @@ def suspended(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
                 yield s1
 
 
-@body_action(".current_intention")
+@body_action(".current_intention", context=False)
 def current_intention(call: Call) -> bool:
     """``.current_intention(intention(Id, Stack))``: the running intention, its identifier and
     its stack of ``im(Label, Trigger)`` from the top down."""
@@ -344,7 +365,9 @@ def current_intention(call: Call) -> bool:
 
     i = call.intention
     stack = ListTerm(
-        tuple(Struct("im", (atom(im.plan.name), _trigger_term(im.trigger))) for im in reversed(i.ims))
+        tuple(
+            Struct("im", (atom(im.plan.name), _trigger_term(im.trigger))) for im in reversed(i.ims)
+        )
     )
     return call.bind(0, Struct("intention", (Number(i.iid), stack)))
 
@@ -358,4 +381,3 @@ def stop_mas(call: Call) -> bool:
     """Stop the whole multi-agent system once this cycle is over."""
     call.step.stopped = True
     return True
-

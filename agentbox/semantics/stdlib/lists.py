@@ -29,10 +29,9 @@ from agentbox.semantics.stdlib.terms import (
     number_value,
     plain_text,
     show,
-    unify_checked,
     wrong_argument,
 )
-from agentbox.semantics.terms import Subst, resolve
+from agentbox.semantics.terms import Subst, resolve, unify
 
 __all__: list[str] = []
 
@@ -69,7 +68,7 @@ def member(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
 
 def _members(t: Term, items: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     for item in items:
-        s1 = unify_checked(t, item, s, q)
+        s1 = unify(t, item, s, q)
         if s1 is not None:
             yield s1
 
@@ -90,7 +89,7 @@ def length(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     n = _size(resolve(args[0], s, q), q)
     if n is None:
         return iter(())
-    return _one(unify_checked(args[1], Number(n), s, q))
+    return _one(unify(args[1], Number(n), s, q))
 
 
 @internal_action(".empty")
@@ -129,10 +128,10 @@ def concat(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
                 raise wrong_argument(".concat", f"arg[{i}] is not a list")
             items.extend(part.items)
             tail = part.tail
-        return _one(unify_checked(ListTerm(tuple(items), tail), args[-1], s, q))
+        return _one(unify(ListTerm(tuple(items), tail), args[-1], s, q))
     text = "".join(plain_text(part) for part in a[:-1])
     target: Term = last if type(last) in (String, Var) else String(show(last))
-    return _one(unify_checked(String(text), target, s, q))
+    return _one(unify(String(text), target, s, q))
 
 
 def _java_regex(name: str, pattern: str) -> re.Pattern[str]:
@@ -165,18 +164,18 @@ def delete(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
             text: str = where.value
             if 0 <= start <= end <= len(text):
                 text = text[:start] + text[end:]
-            return _one(unify_checked(args[at + 1], String(text), s, q))
+            return _one(unify(args[at + 1], String(text), s, q))
         if type(where) is ListTerm:
             kept = tuple(x for i, x in enumerate(where.items) if i < start or i >= end)
-            return _one(unify_checked(args[at + 1], ListTerm(kept), s, q))
+            return _one(unify(args[at + 1], ListTerm(kept), s, q))
     if len(a) == 3:
         if type(a[0]) is String:
             pattern = _java_regex(".delete", a[0].value)
             source = a[1].value if type(a[1]) is String else plain_text(a[1])
-            return _one(unify_checked(args[2], String(pattern.sub("", source)), s, q))
+            return _one(unify(args[2], String(pattern.sub("", source)), s, q))
         if type(a[1]) is ListTerm:
-            kept = tuple(x for x in a[1].items if unify_checked(a[0], x, s, q) is None)
-            return _one(unify_checked(args[2], ListTerm(kept), s, q))
+            kept = tuple(x for x in a[1].items if unify(a[0], x, s, q) is None)
+            return _one(unify(args[2], ListTerm(kept), s, q))
     raise ReasoningError(
         "ia_failed", "Incorrect use of the internal action '.delete' (see documentation)."
     )
@@ -194,12 +193,12 @@ def reverse(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
                 ".reverse", f"last argument '{show(a[1])}' must be a list or a variable."
             )
         lt: ListTerm = a[0]
-        return _one(unify_checked(ListTerm(tuple(reversed(lt.items)), lt.tail), args[1], s, q))
+        return _one(unify(ListTerm(tuple(reversed(lt.items)), lt.tail), args[1], s, q))
     if type(a[1]) not in (Var, String):
         raise wrong_argument(
             ".reverse", f"last argument '{show(a[1])}' must be a string or a variable."
         )
-    return _one(unify_checked(String(plain_text(a[0])[::-1]), args[1], s, q))
+    return _one(unify(String(plain_text(a[0])[::-1]), args[1], s, q))
 
 
 @internal_action(".nth")
@@ -227,7 +226,7 @@ def nth(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
         i = int(index.value)
         if i < 0 or i >= len(items):
             raise ReasoningError("ia_failed", f"nth: index {i} is out of bounds ({len(items)})")
-        return _one(unify_checked(args[2], items[i], s, q))
+        return _one(unify(args[2], items[i], s, q))
     return _positions(index, items, args[2], s, q)
 
 
@@ -235,9 +234,9 @@ def _positions(
     index: Term, items: tuple[Term, ...], pattern: Term, s: Subst, q: Query
 ) -> Iterator[Subst]:
     for i, item in enumerate(items):
-        s1 = unify_checked(pattern, item, s, q)
+        s1 = unify(pattern, item, s, q)
         if s1 is not None:
-            s2 = unify_checked(index, Number(i), s1, q)
+            s2 = unify(index, Number(i), s1, q)
             if s2 is not None:
                 yield s2
 
@@ -261,7 +260,7 @@ def _extreme(
         k = order_key(t)
         if (k > best_key) if greater else (k < best_key):
             best, best_key = t, k
-    return _one(unify_checked(args[1], best, s, q))
+    return _one(unify(args[1], best, s, q))
 
 
 @internal_action(".max")
@@ -286,7 +285,7 @@ def sort(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     if type(lst) is not ListTerm:
         raise wrong_argument(".sort", "first argument must be a list")
     items = sorted(lst.items, key=order_key)
-    return _one(unify_checked(ListTerm(tuple(items)), args[1], s, q))
+    return _one(unify(ListTerm(tuple(items)), args[1], s, q))
 
 
 def _shuffle(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
@@ -298,7 +297,7 @@ def _shuffle(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     for i in range(len(items) - 1, 0, -1):
         j = next_int(q.step, i + 1)
         items[i], items[j] = items[j], items[i]
-    return _one(unify_checked(args[1], ListTerm(tuple(items)), s, q))
+    return _one(unify(args[1], ListTerm(tuple(items)), s, q))
 
 
 @internal_action(".shuffle")
@@ -334,7 +333,7 @@ def union(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     """``.union(+S1, +S2, ?S3)``: S3 is the sorted list of the members of S1 or S2, without
     duplicates (``.union([a,b],[b,c],X)`` gives ``[a,b,c]``)."""
     l1, l2 = _set_args(".union", args, s, q)
-    return _one(unify_checked(args[2], ListTerm(sorted_unique(l2.items + l1.items)), s, q))
+    return _one(unify(args[2], ListTerm(sorted_unique(l2.items + l1.items)), s, q))
 
 
 @internal_action(".intersection")
@@ -344,9 +343,7 @@ def intersection(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     l1, l2 = _set_args(".intersection", args, s, q)
     keep = {order_key(t) for t in l1.items}
     return _one(
-        unify_checked(
-            args[2], ListTerm(sorted_unique([t for t in l2.items if order_key(t) in keep])), s, q
-        )
+        unify(args[2], ListTerm(sorted_unique([t for t in l2.items if order_key(t) in keep])), s, q)
     )
 
 
@@ -357,7 +354,7 @@ def difference(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     l1, l2 = _set_args(".difference", args, s, q)
     drop = {order_key(t) for t in l2.items}
     return _one(
-        unify_checked(
+        unify(
             args[2],
             ListTerm(sorted_unique([t for t in l1.items if order_key(t) not in drop])),
             s,
@@ -371,7 +368,7 @@ def difference(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
 
 def _candidates(pattern: Term, candidates: Iterator[Term], s: Subst, q: Query) -> Iterator[Subst]:
     for c in candidates:
-        s1 = unify_checked(pattern, c, s, q)
+        s1 = unify(pattern, c, s, q)
         if s1 is not None:
             yield s1
 
@@ -476,7 +473,7 @@ def range_(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
 def _count(x: Term, start: int, end: int, step: int, s: Subst, q: Query) -> Iterator[Subst]:
     v = start
     while (v <= end) if step > 0 else (v >= end):
-        s1 = unify_checked(x, Number(v), s, q)
+        s1 = unify(x, Number(v), s, q)
         if s1 is not None:
             yield s1
         v += step

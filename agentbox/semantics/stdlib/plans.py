@@ -14,15 +14,15 @@ __all__: list[str] = []
 
 def _plans_of(t: Term) -> list[Plan]:
     if type(t) is ListTerm:
-        return [p for item in t.items for p in _plans_of(item)]  # type: ignore[attr-defined]
-    if type(t) is CodeTerm and isinstance(t.code, Plan):  # type: ignore[attr-defined]
-        return [t.code]  # type: ignore[attr-defined]
+        return [p for item in t.items for p in _plans_of(item)]
+    if type(t) is CodeTerm and isinstance(t.code, Plan):
+        return [t.code]
     if type(t) is String:
         from agentbox.lang.errors import AgentSpeakSyntaxError
         from agentbox.lang.parser import parse_plan
 
         try:
-            return [parse_plan(t.value, "<.add_plan>")]  # type: ignore[attr-defined]
+            return [parse_plan(t.value, "<.add_plan>")]
         except AgentSpeakSyntaxError as e:
             raise ReasoningError("ia_failed", f".add_plan: {e.message}") from None
     from agentbox.lang.printer import format_term
@@ -39,7 +39,7 @@ def add_plan(call: Call) -> bool:
     at_end = not (len(call.args) >= 3 and call.args[2] == atom("begin"))
     step = call.step
     plans = _plans_of(call.args[0])
-    for p in (plans if at_end else reversed(plans)):
+    for p in plans if at_end else reversed(plans):
         step.plans = step.plans.add(p, at_end)
     return True
 
@@ -51,12 +51,12 @@ def remove_plan(call: Call) -> bool:
         raise ReasoningError("ia_failed", ".remove_plan needs a plan label")
     step = call.step
     target = call.args[0]
-    items = target.items if type(target) is ListTerm else (target,)  # type: ignore[attr-defined]
+    items = target.items if type(target) is ListTerm else (target,)
     for t in items:
         if type(t) is Struct:
-            step.plans = step.plans.remove(t.functor)  # type: ignore[attr-defined]
-        elif type(t) is CodeTerm and isinstance(t.code, Plan) and isinstance(t.code.label, str):  # type: ignore[attr-defined]
-            step.plans = step.plans.remove(t.code.label)  # type: ignore[attr-defined]
+            step.plans = step.plans.remove(t.functor)
+        elif type(t) is CodeTerm and isinstance(t.code, Plan) and isinstance(t.code.label, str):
+            step.plans = step.plans.remove(t.code.label)
     return True
 
 
@@ -65,11 +65,14 @@ def relevant_plans(call: Call) -> bool:
     """``.relevant_plans({+!g}, L)``: ``L`` is the list of plans (as plan terms) whose trigger
     unifies with ``+!g``; an optional third argument gets their labels."""
     t = call.args[0] if call.args else None
-    if not (type(t) is CodeTerm and isinstance(t.code, Trigger)):  # type: ignore[attr-defined]
+    if not (type(t) is CodeTerm and isinstance(t.code, Trigger)):
         raise ReasoningError("ia_failed", ".relevant_plans needs a trigger term such as {+!g}")
-    trig: Trigger = t.code  # type: ignore[attr-defined,union-attr]
-    found = [p for p in call.step.plans.candidates(trig.op, trig.type, trig.literal)
-             if unify(p.literal, trig.literal, {}, call.query) is not None]
+    trig: Trigger = t.code
+    found = [
+        p
+        for p in call.step.plans.candidates(trig.op, trig.type, trig.literal)
+        if unify(p.literal, trig.literal, {}, call.query) is not None
+    ]
     ok = call.bind(1, ListTerm(tuple(CodeTerm(p.plan) for p in found)))
     if ok and len(call.args) > 2:
         ok = call.bind(2, ListTerm(tuple(atom(p.name) for p in found)))
@@ -82,7 +85,7 @@ def plan_label(call: Call) -> bool:
     label = call.args[1] if len(call.args) > 1 else None
     if type(label) is not Struct:
         raise ReasoningError("ia_failed", ".plan_label needs a label as its second argument")
-    p = call.step.plans.by_label(label.functor)  # type: ignore[attr-defined]
+    p = call.step.plans.by_label(label.functor)
     if p is None:
         return False
     return call.bind(0, CodeTerm(p.plan))
@@ -100,7 +103,7 @@ def abolish(call: Call) -> bool:
         raise ReasoningError("ia_failed", ".abolish needs a literal")
     step = call.step
     bb = step.beliefs
-    for item in bb.predicate(pattern.functor, len(pattern.args), pattern.negated, pattern.ns):  # type: ignore[attr-defined]
+    for item in bb.predicate(pattern.functor, len(pattern.args), pattern.negated, pattern.ns):
         if type(item) is Struct and unify(pattern, item, {}, call.query) is not None:
             bb, removed = bb.remove(item)
             if removed is not None:
@@ -108,4 +111,3 @@ def abolish(call: Call) -> bool:
                 step.events += (Event(Trigger(TriggerOp.DEL, TriggerType.BELIEF, removed)),)
     step.set_beliefs(bb)
     return True
-

@@ -13,8 +13,8 @@ from agentbox.lang.ast import BinOp, ListTerm, Number, String, Term, UnaryMinus
 from agentbox.semantics.logic import Query, solve
 from agentbox.semantics.stdlib.collections import sorted_unique
 from agentbox.semantics.stdlib.registry import function, internal_action
-from agentbox.semantics.stdlib.terms import check_arity, show, unify_checked, wrong_argument
-from agentbox.semantics.terms import Subst, deref, resolve
+from agentbox.semantics.stdlib.terms import check_arity, show, wrong_argument
+from agentbox.semantics.terms import Subst, deref, resolve, unify
 
 __all__ = ["answers_of"]
 
@@ -41,7 +41,7 @@ def findall(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     ``[c,a,b]``)."""
     check_arity(".findall", args, 3)
     formula = _formula(".findall", args[1], s, "second")
-    found = unify_checked(args[2], ListTerm(tuple(answers_of(args[0], formula, s, q))), s, q)
+    found = unify(args[2], ListTerm(tuple(answers_of(args[0], formula, s, q))), s, q)
     return iter(()) if found is None else iter((found,))
 
 
@@ -51,9 +51,7 @@ def setof(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     without duplicates (``c(100),c(200),c(100)`` give ``[100,200]``)."""
     check_arity(".setof", args, 3)
     formula = _formula(".setof", args[1], s, "second")
-    found = unify_checked(
-        args[2], ListTerm(sorted_unique(answers_of(args[0], formula, s, q))), s, q
-    )
+    found = unify(args[2], ListTerm(sorted_unique(answers_of(args[0], formula, s, q))), s, q)
     return iter(()) if found is None else iter((found,))
 
 
@@ -70,11 +68,12 @@ def count(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     counts the beliefs that unify with ``a(2,_)``)."""
     check_arity(".count", args, 2)
     formula = _formula(".count", args[0], s, "first")
-    found = unify_checked(args[1], Number(_count(formula, s, q)), s, q)
+    found = unify(args[1], Number(_count(formula, s, q)), s, q)
     return iter(()) if found is None else iter((found,))
 
 
-@function(".count", 1)
+@function(".count", 1, unground=True)
 def count_fn(args: tuple[Term, ...], q: Query) -> Term:
-    """``.count(Q)`` in an expression: the number of answers to query Q."""
+    """``.count(Q)`` in an expression: the number of answers to query Q, which may have free
+    variables (``N = .count(b(_))``)."""
     return Number(_count(_formula(".count", args[0], {}, "first"), {}, q))

@@ -7,9 +7,14 @@ Three tables, filled by the modules of :mod:`agentbox.semantics.stdlib` and by u
   ``args`` as written (not yet instantiated).
 - ``BODY_ACTIONS``: internal actions with effects (``.print``, ``.send``, ``.wait``...), usable
   in plan bodies; ``fn(call) -> True | False | iterator of substitutions`` (see
-  :class:`agentbox.semantics.calls.Call`).
+  :class:`agentbox.semantics.calls.Call`). As in Jason they also run in plan contexts and
+  rules, except those registered with ``context=False`` (listed in ``NOT_IN_CONTEXT``: the
+  ones that suspend or change the current intention, like Jason's whose
+  ``canBeUsedInContext`` is false).
 - ``FUNCTIONS``: arithmetic functions (``math.sqrt``, ``.length``...);
-  ``fn(args, query) -> term``, called with ground arguments.
+  ``fn(args, query) -> term``, called with ground arguments, or as soon as they are used for
+  those registered with ``unground=True`` (Jason's ``allowUngroundTerms``: ``.count(b(_))``;
+  see :func:`takes_unground`).
 
 Users add their own with the decorators, e.g.::
 
@@ -30,15 +35,21 @@ from agentbox.lang.ast import Term
 __all__ = [
     "BODY_ACTIONS",
     "FUNCTIONS",
+    "NOT_IN_CONTEXT",
     "QUERY_ACTIONS",
     "body_action",
     "function",
     "internal_action",
+    "mark_unground",
+    "takes_unground",
 ]
 
 QUERY_ACTIONS: dict[str, Callable[..., Iterator[Any]]] = {}
 BODY_ACTIONS: dict[str, Callable[..., Any]] = {}
 FUNCTIONS: dict[tuple[str, int], Callable[[tuple[Term, ...], Any], Term]] = {}
+NOT_IN_CONTEXT: set[str] = set()
+
+_UNGROUND = "agentbox_unground"  # the attribute marking a function of unground arguments
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -54,23 +65,42 @@ def internal_action(*names: str) -> Callable[[F], F]:
     return register
 
 
-def body_action(*names: str) -> Callable[[F], F]:
-    """Register an internal action with effects, usable in plan bodies, under ``names``."""
+def body_action(*names: str, context: bool = True) -> Callable[[F], F]:
+    """Register an internal action with effects, usable in plan bodies, under ``names``;
+    ``context=False``: not in plan contexts and rules."""
 
     def register(fn: F) -> F:
         for name in names:
             BODY_ACTIONS[name] = fn
+            if context:
+                NOT_IN_CONTEXT.discard(name)
+            else:
+                NOT_IN_CONTEXT.add(name)
         return fn
 
     return register
 
 
-def function(name: str, *arities: int) -> Callable[[F], F]:
-    """Register an arithmetic function ``name`` taking each of ``arities`` arguments."""
+def function(name: str, *arities: int, unground: bool = False) -> Callable[[F], F]:
+    """Register an arithmetic function ``name`` taking each of ``arities`` arguments;
+    ``unground=True``: called even when its arguments have free variables."""
 
     def register(fn: F) -> F:
         for arity in arities:
             FUNCTIONS[(name, arity)] = fn
+        if unground:
+            mark_unground(fn)
         return fn
 
     return register
+
+
+def mark_unground(fn: F) -> F:
+    """Mark the function ``fn`` as taking unground arguments (see :func:`function`)."""
+    setattr(fn, _UNGROUND, True)
+    return fn
+
+
+def takes_unground(fn: object) -> bool:
+    """Whether the function ``fn`` is called even when its arguments have free variables."""
+    return getattr(fn, _UNGROUND, False) is True

@@ -29,7 +29,7 @@ _INITIAL = atom("initial")
 
 def _number(t: Term, what: str) -> float:
     if type(t) is Number:
-        return t.value  # type: ignore[attr-defined,no-any-return]
+        return t.value
     raise ReasoningError("ia_failed", f"box.a_star: {what} is {format_term(t)}, not a number")
 
 
@@ -37,7 +37,9 @@ def _number(t: Term, what: str) -> float:
 def a_star(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     """A* from ``args[0]`` to ``args[1]`` over ``suc/4`` and ``h/3`` (see the module)."""
     if len(args) != 4:
-        raise ReasoningError("ia_failed", "box.a_star needs four arguments: Start, Goal, Solution, Cost")
+        raise ReasoningError(
+            "ia_failed", "box.a_star needs four arguments: Start, Goal, Solution, Cost"
+        )
     start = resolve(args[0], s, q)
     goal = resolve(args[1], s, q)
     if not start.ground or not goal.ground:
@@ -46,7 +48,10 @@ def a_star(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     def heuristic(state: Term) -> float:
         answer = solve_first(Struct("h", (state, goal, _H)), {}, q)
         if answer is None:
-            raise ReasoningError("ia_failed", f"box.a_star: no heuristic h({format_term(state)}, {format_term(goal)}, H)")
+            raise ReasoningError(
+                "ia_failed",
+                f"box.a_star: no heuristic h({format_term(state)}, {format_term(goal)}, H)",
+            )
         return _number(resolve(_H, answer, q), "the heuristic")
 
     counter = 0

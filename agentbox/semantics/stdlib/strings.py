@@ -24,10 +24,9 @@ from agentbox.semantics.stdlib.terms import (
     check_arity,
     plain_text,
     show,
-    unify_checked,
     wrong_argument,
 )
-from agentbox.semantics.terms import Subst, resolve
+from agentbox.semantics.terms import Subst, resolve, unify
 
 __all__ = ["java_replacement"]
 
@@ -55,7 +54,7 @@ def _occurrences(sub: str, whole: str, pos: Term, s: Subst, q: Query) -> Iterato
         i = whole.find(sub, i)
         if i < 0:
             return
-        s1 = unify_checked(pos, Number(i), s, q)
+        s1 = unify(pos, Number(i), s, q)
         if s1 is not None:
             yield s1
         i += 1
@@ -65,7 +64,7 @@ def _case(
     name: str, convert: Callable[[str], str], args: tuple[Term, ...], s: Subst, q: Query
 ) -> Iterator[Subst]:
     check_arity(name, args, 2)
-    s1 = unify_checked(String(convert(_text(resolve(args[0], s, q)))), args[1], s, q)
+    s1 = unify(String(convert(_text(resolve(args[0], s, q)))), args[1], s, q)
     return iter(()) if s1 is None else iter((s1,))
 
 
@@ -132,5 +131,5 @@ def replace(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
         result = pattern.sub(java_replacement(new), _text(a[0]))
     except (IndexError, re.error) as e:
         raise ReasoningError("ia_failed", f".replace: bad replacement '{new}': {e}") from None
-    s1 = unify_checked(String(result), args[3], s, q)
+    s1 = unify(String(result), args[3], s, q)
     return iter(()) if s1 is None else iter((s1,))

@@ -14,11 +14,11 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from agentbox.lang.ast import CodeTerm, ListTerm, Number, Rule, String, Struct, Term, Var, atom
-from agentbox.lang.printer import format_term
+from agentbox.lang.printer import jason_text
 from agentbox.semantics.errors import ReasoningError
 from agentbox.semantics.logic import Query
 from agentbox.semantics.stdlib.registry import internal_action
-from agentbox.semantics.terms import Subst, deref, resolve, unify
+from agentbox.semantics.terms import Subst, resolve, unify
 
 __all__ = [
     "check_arity",
@@ -29,7 +29,6 @@ __all__ = [
     "object_kind",
     "plain_text",
     "show",
-    "unify_checked",
     "wrong_argument",
 ]
 
@@ -38,8 +37,8 @@ __all__ = [
 
 
 def show(t: Term) -> str:
-    """A term as Jason's ``toString`` writes it (strings quoted)."""
-    return format_term(t)
+    """A term as Jason's ``toString`` writes it (strings quoted, expressions in parentheses)."""
+    return jason_text(t)
 
 
 def plain_text(t: Term) -> str:
@@ -49,32 +48,13 @@ def plain_text(t: Term) -> str:
         return t.value
     if type(t) is Struct and is_atom(t) and t.ns is None:
         return t.functor
-    return format_term(t)
+    return jason_text(t)
 
 
 def number_value(t: Term) -> int | float:
     """The value of a term already known to be a :class:`Number`."""
     assert isinstance(t, Number)
     return t.value
-
-
-def unify_checked(a: Term, b: Term, s: Subst, q: Query) -> Subst | None:
-    """``unify``, first answering None for two proper lists of different lengths.
-
-    Works around ``agentbox.semantics.terms._unify_lists``, which recurses without end on
-    such lists (``[a] = [a,b]``); remove once that is fixed. Lists nested inside other terms
-    are not checked here.
-    """
-    x, y = deref(a, s), deref(b, s)
-    if (
-        isinstance(x, ListTerm)
-        and isinstance(y, ListTerm)
-        and x.tail is None
-        and y.tail is None
-        and len(x.items) != len(y.items)
-    ):
-        return None
-    return unify(a, b, s, q)
 
 
 def wrong_argument(name: str, reason: str) -> ReasoningError:
@@ -262,11 +242,11 @@ def term2string(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     text = resolve(args[1], s, q)
     t_free = type(t) is Var
     if not t_free and type(text) is String:
-        if format_term(t) == text.value:
+        if jason_text(t) == text.value:
             yield s
         return
     if not t_free and type(text) is Var:
-        s1 = unify(String(format_term(t)), text, s, q)
+        s1 = unify(String(jason_text(t)), text, s, q)
         if s1 is not None:
             yield s1
         return
@@ -281,7 +261,7 @@ def term2string(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
             raise ReasoningError(
                 "ia_failed", f'.term2string: "{source}" is not a term: {e.message}'
             ) from None
-        s1 = unify_checked(t, parsed, s, q)
+        s1 = unify(t, parsed, s, q)
         if s1 is not None:
             yield s1
         return

@@ -167,8 +167,13 @@ class TestReferences:
         assert heaps[-1] == ("set", (atom("a"), atom("b")))
         assert ("set", (atom("a"),)) in heaps
 
-    def test_print_shows_the_reference(self) -> None:
-        assert prints(".set.create(S); .print(S)") == ["'$set'(0)"]
+    def test_print_shows_the_contents(self) -> None:
+        # Jason's .print writes the object's toString: {a,b} (set), [x, y] (queue), {k->v} (map)
+        assert prints(".set.create(S); .print(S)") == ["{}"]
+        assert prints(
+            ".set.add_all(S,[b,a]); .queue.create(Q); .queue.add_all(Q,[x,S]); .map.put(M,k,Q); "
+            '.print(S, " ", Q, " ", M, " ", f(S))'
+        ) == ["{a,b} [x, {a,b}] {k->[x, {a,b}]} f({a,b})"]
 
     def test_jason_text_of_contents(self) -> None:
         r = body(
