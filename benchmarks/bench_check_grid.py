@@ -2,9 +2,11 @@
 property, and the whole library's time.
 
     python benchmarks/bench_check_grid.py [--scenario paper] [--bounds P,D] [--intentions any]
+                                          [--runs N]
 
 Each property is checked in a fresh process (so that its peak memory is its own), with the full
-reasoning cycle of the shipped grid robot. ``--bounds P,D`` replaces the scenario's [check]
+reasoning cycle of the shipped grid robot; with ``--runs N`` (default 3) N times, and the
+fastest run is shown (on a shared machine the others measure the neighbours). ``--bounds P,D`` replaces the scenario's [check]
 bounds with P pedestrian appearances and D battery drains, for a larger state space. Nothing is
 asserted: this prints a table.
 """
@@ -55,6 +57,7 @@ def main() -> None:
     parser.add_argument("--scenario", default="paper")
     parser.add_argument("--bounds", help="P,D: pedestrian appearances and battery drains")
     parser.add_argument("--intentions", choices=["selection", "any"], default="selection")
+    parser.add_argument("--runs", type=int, default=3)
     parser.add_argument("--one", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.one:
@@ -64,7 +67,9 @@ def main() -> None:
 
     names = [p.name for p in load_properties(ROOT / "properties" / "grid.props")]
     label = args.scenario + (f" with bounds {args.bounds}" if args.bounds else "")
-    print(f"grid library on {label} ({args.intentions} intentions), one process per property")
+    print(
+        f"grid library on {label} ({args.intentions} intentions), one process per property, best of {args.runs}"
+    )
     print(
         f"{'property':26} {'verdict':9} {'states':>9} {'transitions':>12} {'seconds':>8} {'states/s':>9} {'peak MB':>8}"
     )
@@ -84,8 +89,11 @@ def main() -> None:
         ]
         if args.bounds:
             cmd += ["--bounds", args.bounds]
-        out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
-        r = json.loads(out.strip().splitlines()[-1])
+        runs = []
+        for _ in range(args.runs):
+            out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
+            runs.append(json.loads(out.strip().splitlines()[-1]))
+        r = min(runs, key=lambda run: float(run["seconds"]))
         states, seconds = int(r["states"]), float(r["seconds"])
         total_states += states
         total_seconds += seconds

@@ -49,7 +49,7 @@ def _pkey(lit: Struct) -> PredicateKey:
 class _Entry:
     """The beliefs and rules of one predicate: key -> (sequence number, item)."""
 
-    __slots__ = ("_hash", "_order", "by_first", "items", "loose")
+    __slots__ = ("_hash", "_order", "_positions", "by_first", "items", "loose")
 
     def __init__(
         self,
@@ -63,12 +63,40 @@ class _Entry:
         self.loose = loose
         self._order: tuple[Struct | Rule, ...] | None = None
         self._hash: int | None = None
+        # argument position -> (ground argument -> candidates in order, candidates for any other)
+        self._positions: (
+            dict[int, tuple[dict[Term, tuple[Struct | Rule, ...]], tuple[Struct | Rule, ...]]]
+            | None
+        ) = None
 
     def order(self) -> tuple[Struct | Rule, ...]:
         o = self._order
         if o is None:
             o = self._order = tuple(item for _, item in sorted(self.items.values(), key=_seq))
         return o
+
+    def at_position(
+        self, pos: int
+    ) -> tuple[dict[Term, tuple[Struct | Rule, ...]], tuple[Struct | Rule, ...]]:
+        """The entry indexed by its argument at ``pos``, built once (entries are immutable, and
+        those of unchanging predicates are shared by every later belief base)."""
+        positions = self._positions
+        if positions is None:
+            positions = self._positions = {}
+        got = positions.get(pos)
+        if got is None:
+            by_key: dict[Term, list[Struct | Rule]] = {}
+            loose: list[Struct | Rule] = []
+            for item in self.order():
+                arg = item.args[pos] if type(item) is Struct else None
+                if arg is None or not arg.ground:
+                    loose.append(item)
+                    for bucket in by_key.values():
+                        bucket.append(item)
+                else:
+                    by_key.setdefault(arg, list(loose)).append(item)
+            got = positions[pos] = ({k: tuple(v) for k, v in by_key.items()}, tuple(loose))
+        return got
 
     def __eq__(self, other: object) -> bool:
         return isinstance(other, _Entry) and (self is other or self.order() == other.order())
@@ -94,10 +122,104 @@ def _index_of(args: tuple[Term, ...]) -> Term | None:
 _EMPTY_ENTRY = _Entry(PMap(), PMap(), PMap())
 
 
+class _Edit:
+    """Changes to a base, made predicate by predicate and turned into a new base once."""
+
+    __slots__ = ("base", "entries", "percepts", "seq", "work")
+
+    def __init__(self, base: BeliefBase) -> None:
+        self.base = base
+        self.percepts = base._percepts
+        self.seq = base._seq
+        # predicate -> [items, by_first, loose] being changed
+        self.work: dict[PredicateKey, list[Any]] = {}
+
+    def _parts(self, pk: PredicateKey) -> list[Any]:
+        parts = self.work.get(pk)
+        if parts is None:
+            e = self.base._entries.get(pk) or _EMPTY_ENTRY
+            parts = self.work[pk] = [e.items, e.by_first, e.loose]
+        return parts
+
+    def add(self, lit: Struct, at_end: bool) -> Struct | None:
+        pk = _pkey(lit)
+        parts = self._parts(pk)
+        items = parts[0]
+        key = lit.args
+        found = items.get(key)
+        if found is not None:
+            seq, old = found
+            if type(old) is Struct:
+                new_annots = [a for a in lit.annots if a not in old.annots]
+                if not new_annots:
+                    return None
+                merged = old.with_annots(sorted_annots((*old.annots, *new_annots)))
+                parts[0] = items.set(key, (seq, merged))
+                if SOURCE_PERCEPT in lit.annots or (pk, key) in self.percepts:
+                    self.percepts = self.percepts.set((pk, key), merged)
+                return lit
+        n = self.seq = self.seq + 1
+        seq = n if at_end else -n
+        parts[0] = items.set(key, (seq, lit))
+        first = _index_of(key)
+        if first is not None:
+            parts[1] = parts[1].set(first, (*parts[1].get(first, ()), key))
+        else:
+            parts[2] = parts[2].set(key, seq)
+        if SOURCE_PERCEPT in lit.annots:
+            self.percepts = self.percepts.set((pk, key), lit)
+        return lit
+
+    def remove(self, lit: Struct) -> Struct | None:
+        pk = _pkey(lit)
+        if pk not in self.work and pk not in self.base._entries:
+            return None
+        parts = self._parts(pk)
+        items = parts[0]
+        key = lit.args
+        found = items.get(key)
+        if found is None:
+            return None
+        seq, old = found
+        if type(old) is not Struct or not all(a in old.annots for a in lit.annots):
+            return None
+        remaining = tuple(a for a in old.annots if a not in lit.annots)
+        percepts = self.percepts
+        if SOURCE_PERCEPT in lit.annots:
+            percepts = percepts.delete((pk, key))
+        if any(type(a) is Struct and a.functor == "source" for a in remaining):
+            kept = old.with_annots(remaining)
+            if (pk, key) in percepts:
+                percepts = percepts.set((pk, key), kept)
+            parts[0] = items.set(key, (seq, kept))
+            self.percepts = percepts
+            return lit
+        self.percepts = percepts.delete((pk, key))
+        parts[0] = items.delete(key)
+        first = _index_of(key)
+        if first is not None:
+            rest = tuple(k for k in parts[1].get(first, ()) if k != key)
+            parts[1] = parts[1].set(first, rest) if rest else parts[1].delete(first)
+        else:
+            parts[2] = parts[2].delete(key)
+        return lit
+
+    def finish(self) -> BeliefBase:
+        entries = self.base._entries
+        for pk, (items, by_first, loose) in self.work.items():
+            old = entries.get(pk)
+            if old is not None and old.items is items:
+                continue  # looked at, not changed
+            entries = (
+                entries.set(pk, _Entry(items, by_first, loose)) if items else entries.delete(pk)
+            )
+        return BeliefBase(entries, self.percepts, self.seq)
+
+
 class BeliefBase:
     """An immutable belief base; every update returns a new base."""
 
-    __slots__ = ("_entries", "_hash", "_percepts", "_seq")
+    __slots__ = ("_entries", "_hash", "_percepts", "_seq", "derived", "perceived", "sensed")
 
     def __init__(
         self,
@@ -109,6 +231,16 @@ class BeliefBase:
         self._percepts: PMap[Any, Struct] = _percepts if _percepts is not None else PMap()
         self._seq = _seq
         self._hash: int | None = None
+        # the percepts (the very object) this base's percept beliefs were last made to match:
+        # perceiving them again changes nothing. Not part of the base's value.
+        self.sensed: object = None
+        # percepts -> (the base after perceiving them, literals removed, literals added): a
+        # cache of BUF's results from this base, kept by the base for its lifetime
+        self.perceived: (
+            dict[tuple[Struct, ...], tuple[BeliefBase, list[Struct], list[Struct]]] | None
+        ) = None
+        # what other parts of the engine derive from this base and keep with it, by key
+        self.derived: dict[object, object] | None = None
 
     # ---- reading ---------------------------------------------------------------------------
 
@@ -143,6 +275,19 @@ class BeliefBase:
             items.extend(e.items[k] for k in e.loose)
         items.sort(key=_seq)
         return (item for _, item in items)
+
+    def candidates_at(self, lit: Struct, pos: int, key: Term) -> tuple[Struct | Rule, ...]:
+        """Like :meth:`candidates`, for a query whose argument at ``pos`` is the ground ``key``."""
+        e = self._entries.get(_pkey(lit))
+        if e is None:
+            return ()
+        by_key, loose = e.at_position(pos)
+        return by_key.get(key, loose)
+
+    def size(self, lit: Struct) -> int:
+        """How many beliefs and rules ``lit``'s predicate has."""
+        e = self._entries.get(_pkey(lit))
+        return len(e.items) if e is not None else 0
 
     def predicate(
         self, functor: str, arity: int, negated: bool = False, ns: Term | None = None
@@ -181,37 +326,20 @@ class BeliefBase:
     def add(self, lit: Struct, at_end: bool = False) -> tuple[BeliefBase, Struct | None]:
         """The base with ``lit`` added, and the literal to announce as ``+lit`` (None when it
         was already believed with all these annotations)."""
-        pk = _pkey(lit)
-        e = self._entries.get(pk) or _EMPTY_ENTRY
-        key = lit.args
-        found = e.items.get(key)
-        percepts = self._percepts
-        if found is not None:
-            seq, old = found
-            if type(old) is Struct:
-                new_annots = [a for a in lit.annots if a not in old.annots]
-                if not new_annots:
-                    return self, None
-                merged = old.with_annots(sorted_annots((*old.annots, *new_annots)))
-                items = e.items.set(key, (seq, merged))
-                if SOURCE_PERCEPT in lit.annots or (pk, key) in percepts:
-                    percepts = percepts.set((pk, key), merged)
-                entry = _Entry(items, e.by_first, e.loose)
-                return BeliefBase(self._entries.set(pk, entry), percepts, self._seq), lit
-        n = self._seq + 1
-        seq = n if at_end else -n
-        items = e.items.set(key, (seq, lit))
-        first = _index_of(key)
-        if first is not None:
-            by_first = e.by_first.set(first, (*e.by_first.get(first, ()), key))  # type: ignore[misc]
-            loose = e.loose
-        else:
-            by_first = e.by_first
-            loose = e.loose.set(key, seq)
-        if SOURCE_PERCEPT in lit.annots:
-            percepts = percepts.set((pk, key), lit)
-        entry = _Entry(items, by_first, loose)
-        return BeliefBase(self._entries.set(pk, entry), percepts, n), lit
+        edit = _Edit(self)
+        done = edit.add(lit, at_end)
+        return (edit.finish(), done) if done is not None else (self, None)
+
+    def perceive(
+        self, gone: list[Struct], new: list[Struct]
+    ) -> tuple[BeliefBase, list[Struct], list[Struct]]:
+        """The base with the percepts ``gone`` (each annotated ``source(percept)``) removed and
+        ``new`` added, in that order, each predicate rebuilt once; and the literals removed and
+        added, to announce."""
+        edit = _Edit(self)
+        removed = [r for r in (edit.remove(g) for g in gone) if r is not None]
+        added = [a for a in (edit.add(n, False) for n in new) if a is not None]
+        return (edit.finish() if removed or added else self), removed, added
 
     def add_rule(self, rule: Rule, at_end: bool = True) -> BeliefBase:
         """The base with a rule added (rules make no events)."""
@@ -230,42 +358,9 @@ class BeliefBase:
         """The base without ``lit``'s annotations on the belief with its arguments (the belief
         goes when no source annotation is left), and the literal to announce as ``-lit``; None
         when nothing changed (not believed, or believed without those annotations)."""
-        pk = _pkey(lit)
-        e = self._entries.get(pk)
-        if e is None:
-            return self, None
-        key = lit.args
-        found = e.items.get(key)
-        if found is None:
-            return self, None
-        seq, old = found
-        if type(old) is not Struct:
-            return self, None
-        if not all(a in old.annots for a in lit.annots):
-            return self, None
-        remaining = tuple(a for a in old.annots if a not in lit.annots)
-        percepts = self._percepts
-        if SOURCE_PERCEPT in lit.annots:
-            percepts = percepts.delete((pk, key))
-        if any(type(a) is Struct and a.functor == "source" for a in remaining):
-            kept = old.with_annots(remaining)
-            if (pk, key) in percepts:
-                percepts = percepts.set((pk, key), kept)
-            entry = _Entry(e.items.set(key, (seq, kept)), e.by_first, e.loose)
-            return BeliefBase(self._entries.set(pk, entry), percepts, self._seq), lit
-        percepts = percepts.delete((pk, key))
-        items = e.items.delete(key)
-        if not items:
-            return BeliefBase(self._entries.delete(pk), percepts, self._seq), lit
-        first = _index_of(key)
-        by_first, loose = e.by_first, e.loose
-        if first is not None:
-            rest = tuple(k for k in by_first.get(first, ()) if k != key)  # type: ignore[union-attr]
-            by_first = by_first.set(first, rest) if rest else by_first.delete(first)
-        else:
-            loose = loose.delete(key)
-        entry = _Entry(items, by_first, loose)
-        return BeliefBase(self._entries.set(pk, entry), percepts, self._seq), lit
+        edit = _Edit(self)
+        done = edit.remove(lit)
+        return (edit.finish(), done) if done is not None else (self, None)
 
     def remove_rule(self, rule: Rule) -> BeliefBase:
         pk = _pkey(rule.head)

@@ -14,7 +14,7 @@ Rules and non-ground facts are renamed apart at each use. A query that goes deep
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from typing import TYPE_CHECKING, Any
 
 from agentbox.lang.ast import (
@@ -188,16 +188,33 @@ def _body_action(lit: Struct, s: Subst, q: Query) -> Iterator[Subst]:
     return query_call(step, action, lit, s)
 
 
+# a predicate with at least this many beliefs is searched by another argument when the first
+# is not known
+_INDEX_OTHER_ARGUMENTS = 8
+
+
 def _beliefs(lit: Struct, s: Subst, q: Query) -> Iterator[Subst]:
     first: Term | None = None
-    if lit.args:
-        a0 = lit.args[0]
+    candidates: Iterable[Struct | Rule] | None = None
+    args = lit.args
+    if args:
+        a0 = args[0]
         if not a0.inert:
             a0 = resolve(a0, s, q)
         if a0.ground:
             first = a0
+        elif len(args) > 1 and q.beliefs.size(lit) >= _INDEX_OTHER_ARGUMENTS:
+            for pos in range(1, len(args)):
+                a = args[pos]
+                if not a.inert:
+                    a = resolve(a, s, q)
+                if a.ground and not (type(a) is Struct and a.annots):  # annotations unify by subset
+                    candidates = q.beliefs.candidates_at(lit, pos, a)
+                    break
     annots_open = bool(lit.annots) and not all(a.ground for a in lit.annots)
-    for item in q.beliefs.candidates(lit, first):
+    if candidates is None:
+        candidates = q.beliefs.candidates(lit, first)
+    for item in candidates:
         if type(item) is Struct:
             fact: Struct = item
             if not fact.ground:

@@ -156,18 +156,29 @@ class PMap(Generic[K, V]):
         return v  # type: ignore[no-any-return]
 
     def set(self, key: K, value: V) -> PMap[K, V]:
-        root, added = _set(self._root, key, value, hash(key), 0)
+        h = hash(key)
+        old = _lookup(self._root, key, h) if self._hash is not None and self._root[1] else _MISSING
+        root, added = _set(self._root, key, value, h, 0)
         if root is self._root:
             return self
-        return PMap(root, self._len + 1 if added else self._len)
+        m: PMap[K, V] = PMap(root, self._len + 1 if added else self._len)
+        if self._hash is not None:  # keep the hash up to date: it is a sum over the items
+            change = _item_hash(key, value) - (_item_hash(key, old) if old is not _MISSING else 0)
+            m._hash = (self._hash + change) & _HASH_MASK
+        return m
 
     def delete(self, key: K) -> PMap[K, V]:
         if not self._root[1]:
             return self
-        root = _delete(self._root, key, hash(key), 0)
+        h = hash(key)
+        old = _lookup(self._root, key, h) if self._hash is not None else _MISSING
+        root = _delete(self._root, key, h, 0)
         if root is self._root:
             return self
-        return PMap(root if root is not None else _EMPTY_NODE, self._len - 1)
+        m: PMap[K, V] = PMap(root if root is not None else _EMPTY_NODE, self._len - 1)
+        if self._hash is not None and old is not _MISSING:
+            m._hash = (self._hash - _item_hash(key, old)) & _HASH_MASK
+        return m
 
     def items(self) -> Iterator[tuple[K, V]]:
         return _items(self._root)
@@ -194,6 +205,8 @@ class PMap(Generic[K, V]):
             return False
         if self._hash is not None and other._hash is not None and self._hash != other._hash:
             return False
+        if _same_nodes(self._root, other._root):
+            return True
         for k, v in _items(self._root):
             ov = _lookup(other._root, k, hash(k)) if other._root[1] else _MISSING
             if ov is _MISSING or ov != v:
@@ -203,11 +216,46 @@ class PMap(Generic[K, V]):
     def __hash__(self) -> int:
         h = self._hash
         if h is None:
-            h = self._hash = hash(frozenset(_items(self._root)))
+            h = 0
+            for k, v in _items(self._root):
+                h += _item_hash(k, v)
+            h = self._hash = h & _HASH_MASK
         return h
 
     def __repr__(self) -> str:
         return "PMap({" + ", ".join(f"{k!r}: {v!r}" for k, v in _items(self._root)) + "})"
+
+
+_HASH_MASK = (1 << 61) - 1
+
+
+def _item_hash(key: Any, value: Any) -> int:
+    """An item's part of the map's hash, which is the sum of its items' (order-free, and
+    updated in O(1) by ``set`` and ``delete``)."""
+    return hash((key, value))
+
+
+def _same_nodes(a: Node, b: Node) -> bool:
+    """Whether two tries hold the same items, node by node; False when their shapes differ
+    (the caller then compares item by item). Shared subtries are equal at once."""
+    if a is b:
+        return True
+    ba, ea = a
+    bb, eb = b
+    if ba != bb or len(ea) != len(eb) or ba is None:
+        return False
+    for x, y in zip(ea, eb, strict=True):
+        if x is y:
+            continue
+        xl, yl = isinstance(x, _Leaf), isinstance(y, _Leaf)
+        if xl != yl:
+            return False
+        if xl:
+            if x[0] != y[0] or x[1] != y[1]:
+                return False
+        elif not _same_nodes(x, y):
+            return False
+    return True
 
 
 def _lookup(node: Node, key: Any, h: int) -> Any:

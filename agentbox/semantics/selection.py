@@ -101,8 +101,21 @@ class PrioritySelection(Selection):
         return [best]
 
     def _ranking(self, bb: BeliefBase) -> _Ranking:
-        """The rank of each category's triggers, kept while the category beliefs are the same
-        (they are shared, unchanged, between the belief bases of successive cycles)."""
+        """The rank of each category's triggers, kept with the base and while the category
+        beliefs are the same (they are shared, unchanged, between the belief bases of
+        successive cycles)."""
+        derived = bb.derived
+        if derived is not None:
+            known = derived.get(self)
+            if known is not None:
+                return known  # type: ignore[return-value]
+        ranking = self._rank(bb)
+        if derived is None:
+            derived = bb.derived = {}
+        derived[self] = ranking
+        return ranking
+
+    def _rank(self, bb: BeliefBase) -> _Ranking:
         order = tuple(priority_order(bb, self.order))
         arities = range(6) if self.functor_only else (1,)
         sources = tuple(bb.predicate(c, a) for c in order for a in arities)

@@ -17,6 +17,7 @@ from collections.abc import Hashable, Iterable, Iterator, Sequence
 from typing import Any
 
 from agentbox.lang.ast import Struct, Trigger, TriggerOp, TriggerType
+from agentbox.semantics.beliefs import SOURCE_PERCEPT
 from agentbox.semantics.cycle import reason
 from agentbox.semantics.rules import Option
 from agentbox.semantics.selection import (
@@ -327,7 +328,9 @@ class AgentSystem:
         last-step summary and the intention it ran."""
         aids = tuple(_action_id(step, a) for a in step.actions)
         last = self._last(before, percepts, step) if self.record else NOTHING
-        agent = normalise(step.state())
+        if not step.waiting:
+            step.clock = 0  # as normalise() would
+        agent = step.state()
         # one object per distinct agent state, so that comparing states is mostly `is`
         agent = self.agents.setdefault(agent, agent)
         return agent, step.actions, aids, last, step.intention
@@ -341,7 +344,7 @@ class AgentSystem:
             category = cat(step.event.trigger)
         began: frozenset[str] = frozenset()
         if "began" in record:
-            began = self._began(before.agent, percepts)
+            began = self._began(before.agent, step)
         acted: frozenset[str] = frozenset()
         if "acted" in record and step.actions:
             found = set()
@@ -369,22 +372,22 @@ class AgentSystem:
             dropped="failures" in record and any(f.dropped for f in step.failures),
         )
 
-    def _began(self, agent: AgentState, percepts: Sequence[Struct]) -> frozenset[str]:
+    def _began(self, agent: AgentState, step: Step) -> frozenset[str]:
         """The categories of the events pending and the intentions held when the cycle began,
-        counting the events its perception adds."""
+        counting the events its perception added (the percepts the step gained and lost)."""
         cat = self.categories.of
         found: set[str | None] = {cat(e.trigger) for e in agent.events}
         for i in agent.intentions():
             for im in i.ims:
                 found.add(cat(im.trigger))
-        old = {(b.functor, b.args, b.negated, b.ns): b for b in agent.beliefs.percepts()}
-        for p in percepts:
-            if old.pop((p.functor, p.args, p.negated, p.ns), None) is None:
-                found.add(cat(Trigger(TriggerOp.ADD, TriggerType.BELIEF, p)))
-        for b in old.values():
-            if agent.plans.has_candidate(TriggerOp.DEL, TriggerType.BELIEF, b):
+        for b in step.added:
+            if SOURCE_PERCEPT in b.annots:
+                found.add(cat(Trigger(TriggerOp.ADD, TriggerType.BELIEF, b)))
+        for b in step.removed:
+            if SOURCE_PERCEPT in b.annots and agent.plans.has_candidate(
+                TriggerOp.DEL, TriggerType.BELIEF, b
+            ):
                 found.add(cat(Trigger(TriggerOp.DEL, TriggerType.BELIEF, b)))
-        found.discard(None)
         return frozenset(c for c in found if c is not None)
 
 

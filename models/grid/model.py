@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import tomllib
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -341,9 +341,7 @@ def act(s: Scenario, w: World, action: Struct) -> tuple[World, bool, str]:
 
 
 def _with(w: World, **changes: Any) -> World:
-    fields = {f: getattr(w, f) for f in World.__slots__}
-    fields.update(changes)
-    return World(**fields)
+    return replace(w, **changes)
 
 
 def render(s: Scenario, w: World, beliefs: Sequence[Struct] | None = None) -> str:

@@ -7,6 +7,10 @@ op(Op1, S1), ..., op(Opn, Goal)]`` with the path's total ``Cost``; no answer whe
 cannot be reached. A state is expanded once (a closed set, as ``a_star.asl``). Among paths of
 equal estimate the one found first is kept (``a_star.asl`` breaks such ties by the order of
 its priority queue's terms, so on ties the two may pick different, equally short, routes).
+
+Routes are remembered while the beliefs and rules that ``suc`` and ``h`` read are unchanged
+(:mod:`agentbox.semantics.dependencies`), so a robot — or the checker exploring it — plans the
+same route on the same map once.
 """
 
 from __future__ import annotations
@@ -16,6 +20,7 @@ from collections.abc import Iterator
 
 from agentbox.lang.ast import ListTerm, Number, Struct, Term, Var, atom
 from agentbox.lang.printer import format_term
+from agentbox.semantics.dependencies import Reads, reads
 from agentbox.semantics.errors import ReasoningError
 from agentbox.semantics.logic import Query, solve, solve_first
 from agentbox.semantics.stdlib.registry import internal_action
@@ -25,6 +30,11 @@ __all__ = ["a_star"]
 
 _NEXT, _COST, _OP, _H = Var("#a_next"), Var("#a_cost"), Var("#a_op"), Var("#a_h")
 _INITIAL = atom("initial")
+_SEARCH_RULES = (("suc", 4), ("h", 3))
+
+# (start, goal, what the search read) -> (that, the route and its cost, or None: no route)
+_ROUTES: dict[tuple[object, ...], tuple[Reads, tuple[Term, Term] | None]] = {}
+_MAX_ROUTES = 4096
 
 
 def _number(t: Term, what: str) -> float:
@@ -45,6 +55,29 @@ def a_star(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     if not start.ground or not goal.ground:
         raise ReasoningError("ia_failed", "box.a_star needs a start and a goal with values")
 
+    read = reads(q.beliefs, _SEARCH_RULES)
+    key = (start, goal, tuple(id(items) for _, items in read)) if read is not None else None
+    known = _ROUTES.get(key) if key is not None else None
+    if known is not None:
+        answer = known[1]
+    else:
+        answer = _search(start, goal, q)
+        if key is not None and read is not None:
+            if len(_ROUTES) >= _MAX_ROUTES:
+                _ROUTES.clear()
+            _ROUTES[key] = (read, answer)  # holding `read` keeps the ids in the key unique
+    if answer is None:
+        return
+    s1 = unify(args[2], answer[0], s, q)
+    if s1 is not None:
+        s1 = unify(args[3], answer[1], s1, q)
+    if s1 is not None:
+        yield s1
+
+
+def _search(start: Term, goal: Term, q: Query) -> tuple[Term, Term] | None:
+    """A* itself: the route and its cost, or None."""
+
     def heuristic(state: Term) -> float:
         answer = solve_first(Struct("h", (state, goal, _H)), {}, q)
         if answer is None:
@@ -64,13 +97,7 @@ def a_star(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
         _f, g, _n, state, path = heapq.heappop(frontier)
         if state == goal:
             solution = ListTerm(tuple(Struct("op", pair) for pair in path))
-            cost: Term = Number(int(g) if g == int(g) else g)
-            s1 = unify(args[2], solution, s, q)
-            if s1 is not None:
-                s1 = unify(args[3], cost, s1, q)
-            if s1 is not None:
-                yield s1
-            return
+            return solution, Number(int(g) if g == int(g) else g)
         if state in closed:
             continue
         closed.add(state)
@@ -83,3 +110,4 @@ def a_star(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
             ng = g + step_cost
             counter += 1
             heapq.heappush(frontier, (ng + heuristic(nxt), ng, counter, nxt, (*path, (op, nxt))))
+    return None
