@@ -308,8 +308,12 @@ def main(argv: list[str] | None = None) -> Any:
     except click.exceptions.Abort:
         click.echo("agentbox: interrupted", err=True)
         return sys.exit(130)
+    except click.UsageError as e:
+        command = e.ctx.command_path if e.ctx is not None else "agentbox"
+        click.echo(f"agentbox: {e.format_message()} (see {command} --help)", err=True)
+        return sys.exit(EXIT_BAD_INPUT)
     except click.ClickException as e:
-        e.show()
+        click.echo(f"agentbox: {e.format_message()}", err=True)
         return sys.exit(EXIT_BAD_INPUT)
     except AgentSpeakSyntaxError as e:
         click.echo(str(e), err=True)

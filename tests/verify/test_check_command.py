@@ -177,6 +177,9 @@ def test_a_tampered_trace_does_not_replay(tmp_path: Path) -> None:
         (["check", "models/grid", "--all", "--props", "nosuch.props"], "cannot read it"),
         (["replay", "nosuch.json"], "cannot read it"),
         (["replay", "README.md"], "not JSON"),
+        (["check", "models/grid", "--intentions", "sometimes"], "Invalid value for '--intentions'"),
+        (["run", "--bogus", "x.asl"], "No such option '--bogus'"),
+        (["frobnicate"], "No such command 'frobnicate'"),
     ],
 )
 def test_bad_input_is_one_line_with_exit_2(args: list[str], message: str) -> None:
