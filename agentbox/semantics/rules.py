@@ -666,15 +666,17 @@ def exec_int(step: Step) -> None:
     i = step.selected
     if i is None:
         return
-    step.selected = None
     im = i.ims[-1]
     if im.body is None:  # an empty or finished plan: ClrInt will pop it
+        step.selected = None
         step.fired |= EXEC_INT
         _requeue(step, i)
         return
     f = im.body.formula
     step.formula = f
     step.fired |= EXEC_INT
+    # ``selected`` stays set while the formula runs, so that internal actions asking about
+    # intentions (.intend, .intention) see the one running them.
     try:
         if type(f) is Deed:
             _exec_deed(step, i, im, f)
@@ -689,7 +691,10 @@ def exec_int(step: Step) -> None:
         else:
             raise ReasoningError("unknown_formula", f"cannot execute {f!r}")
     except ReasoningError as err:
+        step.selected = None
         generate_goal_deletion(step, i, err.kind, err.message, f)
+    finally:
+        step.selected = None
 
 
 def _requeue(step: Step, i: Intention) -> None:

@@ -1,5 +1,6 @@
 """Goals and intentions: ``.drop_*``, ``.succeed_goal``, ``.fail_goal``, ``.fail``, ``.wait``,
-``.suspend``/``.resume``, ``.desire``/``.intend``, ``.current_intention``, ``.stopMAS``.
+``.suspend``/``.resume``, ``.desire``/``.intend``, ``.intention``, ``.current_intention``,
+``.stopMAS``.
 
 They change the circumstance of the reasoning step directly (the running queue, the events,
 the intentions waiting), as Jason's do on its ``Circumstance``.
@@ -7,16 +8,28 @@ the intentions waiting), as Jason's do on its ``Circumstance``.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 
-from agentbox.lang.ast import CodeTerm, Number, Struct, Term, Trigger, TriggerType, atom
+from agentbox.lang.ast import (
+    CodeTerm,
+    ListTerm,
+    Number,
+    String,
+    Struct,
+    Term,
+    Trigger,
+    TriggerType,
+    Var,
+    atom,
+)
 from agentbox.semantics.calls import Call
+from agentbox.semantics.code import code_terms, resolve_code, substitute_code
 from agentbox.semantics.errors import ReasoningError
 from agentbox.semantics.logic import Query, solve_first
-from agentbox.semantics.state import Event, Intention, Waiting
+from agentbox.semantics.state import IM, Event, Intention, Waiting
 from agentbox.semantics.stdlib.registry import body_action, internal_action
 from agentbox.semantics.step import Step
-from agentbox.semantics.terms import Subst, unify
+from agentbox.semantics.terms import Subst, free_vars, resolve, substitute, unify
 
 __all__ = ["drop_desire", "drop_intentions_with"]
 
@@ -357,12 +370,95 @@ def suspended(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
                 yield s1
 
 
+def _state_of(i: Intention, step: Step) -> Term:
+    """The state Jason's ``.intention`` gives ``i``: ``running`` (runnable, or waiting on a
+    subgoal's event), ``waiting[action(A)]`` for an action's feedback, ``waiting[reason(R)]``
+    for a ``.wait`` or an answer, ``suspended`` after ``.suspend``."""
+    for p in step.pending:
+        if p.intention.iid == i.iid:
+            return Struct("waiting", annots=(Struct("action", (p.action,)),))
+    for w in step.waiting:
+        if w.intention.iid == i.iid:
+            if w.reason == "suspended":
+                return atom("suspended")
+            return Struct("waiting", annots=(Struct("reason", (atom(w.reason),)),))
+    return atom("running")
+
+
+def _im_term(im: IM, q: Query) -> Term:
+    """``im(Label, {Trigger}, {RestOfBody}, [map("Var", Value), ...])`` as Jason describes an
+    intended means (``IntendedMeans.getAsTerm``); loops in progress show as the loop itself.
+
+    Trigger and body show the intention's bindings applied, and the variables still free in
+    them, or in the values, are made anonymous (``_X``), as Jason makes them in the body: they
+    belong to another plan, so they must not bind the asker's. For the same reason the map
+    names the variables with strings."""
+    rest = tuple(getattr(f, "stmt", f) for f in im.body) if im.body is not None else ()
+    trigger = resolve_code(CodeTerm(im.trigger), im.subst, q)
+    body = resolve_code(CodeTerm(rest), im.subst, q)
+    bindings = tuple(
+        Struct("map", (String(name), _anonymous(resolve(Var(name), im.subst, q))))
+        for name in sorted(im.subst)
+        if name[:1].isupper()
+    )
+    return Struct(
+        "im",
+        (
+            atom(im.plan.name),
+            substitute_code(trigger, _anonymous_names(code_terms(trigger))),
+            substitute_code(body, _anonymous_names(code_terms(body))),
+            ListTerm(bindings),
+        ),
+    )
+
+
+def _anonymous_names(terms: Iterable[Term]) -> dict[str, Term]:
+    """A renaming of the free variables of ``terms`` to anonymous ones of similar names."""
+    names: list[str] = []
+    for t in terms:
+        free_vars(t, None, names)
+    return {n: Var("_" + n.lstrip("#")) for n in names if n[0] != "_"}
+
+
+def _anonymous(t: Term) -> Term:
+    return t if t.ground else substitute(t, _anonymous_names((t,)))
+
+
+@internal_action(".intention")
+def intention(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
+    """``.intention(Id, State[, Stack[, current]])``: each intention's number, state and stack
+    of intended means from the top down; with ``current``, only the intention running this
+    formula (in a context: the one that posted the event being handled)."""
+    if not 2 <= len(args) <= 4:
+        raise ReasoningError("wrong_arguments", ".intention takes 2 to 4 arguments")
+    step = q.step
+    if step is None:
+        return
+    candidates = _all_intentions(step)
+    if len(args) == 4 and args[3] == atom("current"):
+        current = step.selected
+        if current is None and step.event is not None:
+            current = step.event.intention
+        candidates = [current] if current is not None else []
+    seen: set[int] = set()
+    for i in candidates:
+        if i.iid in seen:
+            continue
+        seen.add(i.iid)
+        s1 = unify(args[0], Number(i.iid), s, q)
+        if s1 is not None:
+            s1 = unify(args[1], _state_of(i, step), s1, q)
+        if s1 is not None and len(args) > 2:
+            stack = ListTerm(tuple(_im_term(im, q) for im in reversed(i.ims)))
+            s1 = unify(args[2], stack, s1, q)
+        if s1 is not None:
+            yield s1
+
+
 @body_action(".current_intention", context=False)
 def current_intention(call: Call) -> bool:
     """``.current_intention(intention(Id, Stack))``: the running intention, its identifier and
     its stack of ``im(Label, Trigger)`` from the top down."""
-    from agentbox.lang.ast import ListTerm
-
     i = call.intention
     stack = ListTerm(
         tuple(
