@@ -25,7 +25,15 @@ from agentbox.lang.ast import (
 if TYPE_CHECKING:
     from agentbox.semantics.terms import Evaluator, Subst
 
-__all__ = ["code_terms", "map_code", "map_plan", "resolve_code", "resolve_plan", "substitute_code"]
+__all__ = [
+    "code_terms",
+    "map_code",
+    "map_plan",
+    "resolve_code",
+    "resolve_plan",
+    "skeleton",
+    "substitute_code",
+]
 
 TermMap = Callable[[Term], Term]
 
@@ -98,6 +106,21 @@ def _formula(f: Formula, fn: TermMap) -> Formula:
     if isinstance(f, For):
         return For(fn(f.condition), _body(f.body, fn), f.loc)
     return Fork(f.join, tuple(_body(b, fn) for b in f.branches), f.loc)
+
+
+_HOLE = Struct("$term")
+
+
+def skeleton(t: CodeTerm) -> tuple[CodeTerm, list[Term]]:
+    """``t``'s shape, with every term it contains replaced by a hole, and those terms in order:
+    two plan terms unify when their shapes are equal and their terms unify."""
+    terms: list[Term] = []
+
+    def take(x: Term) -> Term:
+        terms.append(x)
+        return _HOLE
+
+    return map_code(t, take), terms
 
 
 def code_terms(t: CodeTerm) -> Iterator[Term]:

@@ -320,26 +320,40 @@ def compare(op: RelOp, left: Term, right: Term) -> bool:
     return x >= y  # type: ignore[no-any-return]
 
 
+# The namespace Jason names the default one, in ``=..`` lists.
+DEFAULT_NS = atom("default")
+
+
 def _univ(left: Term, right: Term, s: Subst, q: Query) -> Iterator[Subst]:
-    """``p(a)[x] =.. [p, [a], [x]]``: a literal and its functor, arguments and annotations."""
+    """``p(a)[x] =.. [default, p, [a], [x]]``: a literal and its namespace, functor, arguments
+    and annotations, as Jason 3's ``Literal.getAsListOfTerms``; a list without the namespace
+    (``[p, [a], [x]]``, Jason 2's form) also builds a literal, in the default namespace."""
     if type(left) is Struct:
         lit: Struct = left
-        name = ("~" if lit.negated else "") + lit.functor
-        as_list = ListTerm((atom(name), ListTerm(lit.args), ListTerm(lit.annots)))
+        functor = Struct(lit.functor, negated=True) if lit.negated else atom(lit.functor)
+        ns = lit.ns if lit.ns is not None else DEFAULT_NS
+        as_list = ListTerm((ns, functor, ListTerm(lit.args), ListTerm(lit.annots)))
         s1 = unify(as_list, right, s, q)
         if s1 is not None:
             yield s1
         return
     if type(right) is ListTerm and right.items and right.tail is None:
         items = right.items
-        head = items[0]
-        if type(head) is Struct and not head.args:
+        ns_term: Term | None = None
+        if len(items) == 4:
+            ns_term = resolve(items[0], s, q)
+            items = items[1:]
+        head = resolve(items[0], s, q)
+        if type(head) is Struct and not head.args and (ns_term is None or type(ns_term) is Struct):
             name = head.functor
-            negated = name.startswith("~")
-            args = items[1] if len(items) > 1 else NIL
-            annots = items[2] if len(items) > 2 else NIL
+            negated = head.negated or name.startswith("~")
+            args = resolve(items[1], s, q) if len(items) > 1 else NIL
+            annots = resolve(items[2], s, q) if len(items) > 2 else NIL
             if type(args) is ListTerm and type(annots) is ListTerm:
-                built = Struct(name.lstrip("~"), args.items, sorted_annots(annots.items), negated)
+                namespace = None if ns_term is None or ns_term == DEFAULT_NS else ns_term
+                built = Struct(
+                    name.lstrip("~"), args.items, sorted_annots(annots.items), negated, namespace
+                )
                 s1 = unify(left, built, s, q)
                 if s1 is not None:
                     yield s1
@@ -353,5 +367,5 @@ def _univ(left: Term, right: Term, s: Subst, q: Query) -> Iterator[Subst]:
 
     raise ReasoningError(
         "invalid_univ",
-        f"=.. needs a literal or a list [functor, [args], [annots]]: {format_term(left)} =.. {format_term(right)}",
+        f"=.. needs a literal or a list [namespace, functor, [args], [annots]]: {format_term(left)} =.. {format_term(right)}",
     )

@@ -319,7 +319,21 @@ def _unify(a: Term, b: Term, s: Subst, ev: Evaluator | None) -> bool:
         return _unify_lists(a, b, s, ev)  # type: ignore[arg-type]
     if ta is BinOp or ta is UnaryMinus:
         return _unify_expr(a, b, s, ev)
+    if ta is CodeTerm:
+        return tb is CodeTerm and _unify_code(a, b, s, ev)  # type: ignore[arg-type]
     return a == b
+
+
+def _unify_code(a: CodeTerm, b: CodeTerm, s: Subst, ev: Evaluator | None) -> bool:
+    """Plan terms unify as Jason's do: same shape, and the terms inside unify in order
+    (``{ +!G }`` with ``{ +!g(1)[source(self)] }`` binds G)."""
+    from agentbox.semantics.code import skeleton
+
+    shape_a, terms_a = skeleton(a)
+    shape_b, terms_b = skeleton(b)
+    if shape_a != shape_b:
+        return False
+    return all(_unify(x, y, s, ev) for x, y in zip(terms_a, terms_b, strict=True))
 
 
 def _unify_ns(x: Term | None, y: Term | None, s: Subst, ev: Evaluator | None) -> bool:

@@ -306,3 +306,34 @@ def test_lists_of_different_lengths_do_not_unify() -> None:
     assert not holds(".member([a], [[a, b]])")
     assert holds(".member([a, b], [[a], [a, b]])")
     assert not holds("f([a]) = f([a, b])")
+
+
+# ---- =.. and plan terms (Jason 3: Literal.getAsListOfTerms, newFromListOfTerms) -------------
+
+
+def test_univ_gives_namespace_functor_arguments_and_annotations() -> None:
+    assert prints("p(a)[x] =.. L; .print(L); ns1::q =.. M; .print(M)") == [
+        "[default,p,[a],[x]]",
+        "[ns1,q,[],[]]",
+    ]
+
+
+def test_univ_keeps_strong_negation_on_the_functor() -> None:
+    assert prints("~q(1) =.. [_, F | _]; X =.. [default, F, [2], []]; .print(F, X)") == ["~q~q(2)"]
+
+
+def test_univ_builds_from_jason_2s_three_element_list_too() -> None:
+    assert prints("X =.. [s, [1], [a]]; Y =.. [ns1, t, [], []]; .print(X, Y)") == ["s(1)[a]ns1::t"]
+
+
+def test_trigger_terms_unify_by_their_literals() -> None:
+    assert prints("{ +!g(1)[source(self)] } = { +!G }; .print(G)") == ["g(1)[source(self)]"]
+    # the kind of trigger must match: an addition is not a deletion, a goal not a belief
+    assert not holds("{ +!g(1) } = { -!G }")
+    assert not holds("{ +!g(1) } = { +?G }")
+
+
+def test_body_terms_unify_formula_by_formula() -> None:
+    assert prints("{ .print(a); !g(X) } = { .print(A); !g(2) }; .print(A, X)") == ["a2"]
+    assert not holds("{ .print(a); !g(1) } = { .print(a) }")
+    assert not holds("{ .print(a) } = { !print(a) }")
