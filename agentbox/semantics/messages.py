@@ -5,9 +5,9 @@ them directly with the same effects:
 
 | performative | effect on the receiver |
 | --- | --- |
-| ``tell`` | believes the content, annotated ``source(Sender)`` (event ``+c``) |
+| ``tell`` | believes the content, annotated ``source(Sender)`` (event ``+c``); a list, each member |
 | ``untell`` | stops believing it from that source (event ``-c``) |
-| ``achieve`` | adopts the goal ``!c[source(Sender)]`` (a new intention) |
+| ``achieve`` | adopts the goal ``!c[source(Sender)]`` (a new intention); a list, each member |
 | ``unachieve`` | drops the goal ``c`` (events and intentions) |
 | ``askOne`` | answers ``tell`` with the first answer to the query ``c``, else ``untell c`` |
 | ``askAll`` | answers ``tell`` with the list of all answers |
@@ -113,12 +113,14 @@ def handle_message(step: Step, msg: Message) -> None:
     content = msg.content
     q = step.query
     if ilf == "tell":
-        if type(content) is Struct:
-            bb, added = step.beliefs.add(_with_source(content, sender))  # type: ignore[arg-type]
-            step.set_beliefs(bb)
-            if added is not None:
-                step.added += (added,)
-                step.events += (Event(Trigger(TriggerOp.ADD, TriggerType.BELIEF, added)),)
+        # a list is told member by member (Jason's kqmlReceivedTellList)
+        for told in content.items if type(content) is ListTerm else (content,):
+            if type(told) is Struct:
+                bb, added = step.beliefs.add(_with_source(told, sender))  # type: ignore[arg-type]
+                step.set_beliefs(bb)
+                if added is not None:
+                    step.added += (added,)
+                    step.events += (Event(Trigger(TriggerOp.ADD, TriggerType.BELIEF, added)),)
     elif ilf == "untell":
         if type(content) is Struct:
             bb, removed = step.beliefs.remove(_with_source(content, sender))  # type: ignore[arg-type]
@@ -127,9 +129,11 @@ def handle_message(step: Step, msg: Message) -> None:
                 step.removed += (removed,)
                 step.events += (Event(Trigger(TriggerOp.DEL, TriggerType.BELIEF, removed)),)
     elif ilf == "achieve":
-        if type(content) is Struct:
-            lit = _with_source(content, sender)
-            step.events += (Event(Trigger(TriggerOp.ADD, TriggerType.ACHIEVE, lit)),)
+        # a list is a goal per member (Jason's kqmlReceivedAchieveList)
+        for goal in content.items if type(content) is ListTerm else (content,):
+            if type(goal) is Struct:
+                lit = _with_source(goal, sender)
+                step.events += (Event(Trigger(TriggerOp.ADD, TriggerType.ACHIEVE, lit)),)
     elif ilf == "unachieve":
         from agentbox.semantics.stdlib.intentions import drop_desire
 

@@ -623,8 +623,13 @@ def proc_act(step: Step) -> Intention | None:
         i = pa.intention
         if ok:
             return i.replace_top(_advance(i.top))
+        body = i.top.body
         generate_goal_deletion(
-            step, i, "action_failed", reason or f"the action {_show(pa.action)} failed"
+            step,
+            i,
+            "action_failed",
+            reason or f"the action {_show(pa.action)} failed",
+            body.formula if body is not None else None,
         )
         return None
     return None
@@ -971,14 +976,19 @@ def _exec_for(step: Step, i: Intention, im: IM, f: For | _ForEach) -> None:
 # ---- failure --------------------------------------------------------------------------------------
 
 
+NO_CODE = atom("no_code")
+
+
 def _error_annots(kind: str, message: str, code: Term | None, loc: Any) -> tuple[Term, ...]:
-    annots: list[Term] = [Struct("error", (atom(kind),)), Struct("error_msg", (String(message),))]
-    if code is not None:
-        annots.append(Struct("code", (code,)))
-    if loc is not None:
-        annots.append(Struct("code_src", (String(loc.file),)))
-        annots.append(Struct("code_line", (Number(loc.line),)))
-    return tuple(annots)
+    """Jason's setDefaultFailureAnnots: ``error``, ``error_msg``, ``code``, ``code_src`` and
+    ``code_line``, the last three ``no_code`` where there is no formula or no location."""
+    return (
+        Struct("error", (atom(kind),)),
+        Struct("error_msg", (String(message),)),
+        Struct("code", (code if code is not None else NO_CODE,)),
+        Struct("code_src", (String(loc.file) if loc is not None else NO_CODE,)),
+        Struct("code_line", (Number(loc.line) if loc is not None else NO_CODE,)),
+    )
 
 
 def _find_event_for_failure(
@@ -1050,13 +1060,14 @@ def generate_goal_deletion(
 def _goal_deletion_from_event(step: Step, e: Event, kind: str, message: str) -> None:
     """A goal with no (applicable) plan fails: Jason's generateGoalDeletionFromEvent."""
     t = e.trigger
-    found: tuple[Trigger, Intention | None] | None
-    if e.intention is not None:
-        found = _find_event_for_failure(step, e.intention, t)
-    elif step.plans.has_candidate(TriggerOp.DEL, t.type, t.literal):
-        found = (Trigger(TriggerOp.DEL, t.type, t.literal), None)
-    else:
-        found = None
+    found: tuple[Trigger, Intention | None] | None = None
+    if t.is_goal and t.is_addition and step.plans.has_candidate(TriggerOp.DEL, t.type, t.literal):
+        found = (Trigger(TriggerOp.DEL, t.type, t.literal), e.intention)
+    elif e.intention is not None:
+        # Jason's Intention.findEventForFailure: after the event's own goal, the goals of the
+        # intention that posted it, from its top down (a -!g event starts below g's plans)
+        start = t if not t.is_addition else e.intention.top.trigger
+        found = _find_event_for_failure(step, e.intention, start)
     where = _loc_of(t.literal)
     if found is None:
         step.failures += (Failure(kind, message, where, _trigger_text(t), True),)
@@ -1065,7 +1076,7 @@ def _goal_deletion_from_event(step: Step, e: Event, kind: str, message: str) -> 
     lit = fail.literal
     if type(lit) is Struct:
         lit = lit.with_annots(
-            sorted_annots((*lit.annots, *_error_annots(kind, message, t.literal, None)))
+            sorted_annots((*lit.annots, *_error_annots(kind, message, t.literal, t.literal.loc)))
         )
     step.failures += (Failure(kind, message, where, _trigger_text(t), False),)
     step.events += (Event(Trigger(fail.op, fail.type, lit), intention),)

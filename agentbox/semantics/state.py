@@ -124,7 +124,7 @@ class IM:
             return True
         return (
             type(other) is IM
-            and self.plan is other.plan
+            and _same_plan(self.plan, other.plan)
             and self.body == other.body
             and self.trigger == other.trigger
             and self.subst == other.subst
@@ -143,6 +143,11 @@ class IM:
         from agentbox.lang.printer import print_trigger
 
         return f"IM({print_trigger(self.trigger)}, plan {self.plan.name})"
+
+
+def _same_plan(a: CompiledPlan, b: CompiledPlan) -> bool:
+    """The same plan, also when compiled twice (a program loaded again, a library rebuilt)."""
+    return a is b or (a.index == b.index and a.source == b.source and a.plan == b.plan)
 
 
 class Intention:

@@ -1,15 +1,29 @@
 """Plans and beliefs at run time: ``.add_plan``, ``.remove_plan``, ``.relevant_plans``,
-``.plan_label``, ``.abolish``."""
+``.plan_label``, ``.abolish``.
+
+A plan's sources are ``source(S)`` annotations of its label, as in Jason's plan library
+(jason/asSyntax/PlanLibrary.java); a plan without one is the agent's own (``source(self)``).
+``.add_plan(P, S)`` of a plan equal to one already there (same trigger, context and body) adds
+the source ``S`` to it instead of a second copy; ``.remove_plan(L, S)`` takes the source ``S``
+away and removes the plan when it has no source left.
+"""
 
 from __future__ import annotations
 
 from agentbox.lang.ast import CodeTerm, ListTerm, Plan, String, Struct, Term, Trigger, atom
+from agentbox.lang.order import sorted_annots
+from agentbox.lang.printer import jason_text
 from agentbox.semantics.calls import Call
 from agentbox.semantics.errors import ReasoningError
+from agentbox.semantics.program import PlanLibrary
 from agentbox.semantics.stdlib.registry import body_action
+from agentbox.semantics.stdlib.terms import check_arity, wrong_argument
 from agentbox.semantics.terms import unify
 
-__all__: list[str] = []
+__all__ = ["sources"]
+
+_SELF = atom("self")
+_TRUE = atom("true")
 
 
 def _plans_of(t: Term) -> list[Plan]:
@@ -25,66 +39,162 @@ def _plans_of(t: Term) -> list[Plan]:
             return [parse_plan(t.value, "<.add_plan>")]
         except AgentSpeakSyntaxError as e:
             raise ReasoningError("ia_failed", f".add_plan: {e.message}") from None
-    from agentbox.lang.printer import format_term
+    raise wrong_argument(
+        ".add_plan", f"The term '{jason_text(t)}' can not be used as a plan for .add_plan."
+    )
 
-    raise ReasoningError("ia_failed", f".add_plan: {format_term(t)} is not a plan")
+
+def _is_source(a: Term) -> bool:
+    return type(a) is Struct and a.functor == "source" and len(a.args) == 1
+
+
+def sources(p: Plan) -> list[Term]:
+    """The sources of a plan (``[self]`` when its label names none)."""
+    found = [a.args[0] for a in p.annots if _is_source(a)]  # type: ignore[attr-defined]
+    return found or [_SELF]
+
+
+def _with_sources(p: Plan, srcs: list[Term]) -> Plan:
+    """``p`` with these sources (none written when they are just ``self``)."""
+    kept = [a for a in p.annots if not _is_source(a)]
+    if srcs != [_SELF]:
+        kept.extend(Struct("source", (s,)) for s in srcs)
+    annots = sorted_annots(kept)
+    if annots == p.annots:
+        return p
+    return Plan(p.trigger, p.context, p.body, p.label, annots, p.goal_condition, p.subplans, p.loc)
+
+
+def _same_plan(a: Plan, b: Plan) -> bool:
+    # Jason's Plan.equals: the same trigger, context (none is `true`) and body; not the label
+    return (
+        a.trigger == b.trigger
+        and (None if a.context == _TRUE else a.context)
+        == (None if b.context == _TRUE else b.context)
+        and a.body == b.body
+        and a.goal_condition == b.goal_condition
+        and a.subplans == b.subplans
+    )
+
+
+def _replace(lib: PlanLibrary, old: Plan, new: Plan) -> PlanLibrary:
+    if new is old:
+        return lib
+    return PlanLibrary.of([new if p.plan is old else p.plan for p in lib.plans])
 
 
 @body_action(".add_plan")
 def add_plan(call: Call) -> bool:
-    """``.add_plan(P)``, ``.add_plan(P, Source, Position)``: add a plan (a plan term, its text,
-    or a list of them) at the end of the plan library, or at the beginning with ``begin``."""
-    if not call.args:
-        raise ReasoningError("ia_failed", ".add_plan needs a plan")
-    at_end = not (len(call.args) >= 3 and call.args[2] == atom("begin"))
+    """``.add_plan(P)``, ``.add_plan(P, Source)``, ``.add_plan(P, Source, Position)``: add a
+    plan (a plan term, its text, or a list of them) at the end of the plan library, or at the
+    beginning with ``begin``, with that source (``self`` by default)."""
+    args = call.args
+    check_arity(".add_plan", args, 1, 3)
+    source = args[1] if len(args) > 1 else _SELF
+    at_end = not (len(args) > 2 and args[2] == atom("begin"))
     step = call.step
-    plans = _plans_of(call.args[0])
-    for p in plans if at_end else reversed(plans):
-        step.plans = step.plans.add(p, at_end)
+    lib = step.plans
+    # jason/stdlib/add_plan.java adds the plans of a list one by one, each at the end (or
+    # each at the beginning, so that the last one comes first)
+    for p in _plans_of(args[0]):
+        same = next((c.plan for c in lib.plans if _same_plan(c.plan, p)), None)
+        if same is not None:
+            srcs = sources(same)
+            if source not in srcs:
+                lib = _replace(lib, same, _with_sources(same, [*srcs, source]))
+            continue
+        if isinstance(p.label, str) and lib.by_label(p.label) is not None:
+            raise ReasoningError("ia_failed", f"There already is a plan with label {p.label}")
+        lib = lib.add(_with_sources(p, [source]), at_end)
+    step.plans = lib
     return True
+
+
+def _label_name(t: Term, action: str) -> str:
+    if type(t) is Struct:
+        return t.functor
+    if type(t) is String and t.value.startswith("@"):
+        # jason/stdlib/remove_plan.java: "@label", as in the Jason book
+        from agentbox.lang.parser import parse_term
+
+        parsed = parse_term(t.value[1:])
+        if type(parsed) is Struct:
+            return parsed.functor
+    if type(t) is CodeTerm and isinstance(t.code, Plan) and isinstance(t.code.label, str):
+        return t.code.label
+    raise ReasoningError("ia_failed", f"{action}: {jason_text(t)} is not a plan label")
 
 
 @body_action(".remove_plan")
 def remove_plan(call: Call) -> bool:
-    """``.remove_plan(Label)`` (or a list of labels, or a plan term): remove those plans."""
-    if not call.args:
-        raise ReasoningError("ia_failed", ".remove_plan needs a plan label")
+    """``.remove_plan(L)``, ``.remove_plan(L, Source)``: take the source (``self`` by
+    default) away from the plan labelled ``L`` (or from each plan of a list of labels), and
+    remove the plan when it has no source left; labels of no plan are ignored."""
+    args = call.args
+    check_arity(".remove_plan", args, 1, 2)
+    source = args[1] if len(args) > 1 else _SELF
+    target = args[0]
     step = call.step
-    target = call.args[0]
-    items = target.items if type(target) is ListTerm else (target,)
-    for t in items:
-        if type(t) is Struct:
-            step.plans = step.plans.remove(t.functor)
-        elif type(t) is CodeTerm and isinstance(t.code, Plan) and isinstance(t.code.label, str):
-            step.plans = step.plans.remove(t.code.label)
+    lib = step.plans
+    for t in target.items if type(target) is ListTerm else (target,):
+        found = lib.by_label(_label_name(t, ".remove_plan"))
+        if found is None:
+            continue
+        srcs = sources(found.plan)
+        if source not in srcs:
+            continue  # Jason's PlanLibrary.remove: only that source goes
+        left = [s for s in srcs if s != source]
+        if left:
+            lib = _replace(lib, found.plan, _with_sources(found.plan, left))
+        else:
+            lib = lib.remove(found.name)
+    step.plans = lib
     return True
 
 
 @body_action(".relevant_plans")
 def relevant_plans(call: Call) -> bool:
-    """``.relevant_plans({+!g}, L)``: ``L`` is the list of plans (as plan terms) whose trigger
-    unifies with ``+!g``; an optional third argument gets their labels."""
-    t = call.args[0] if call.args else None
-    if not (type(t) is CodeTerm and isinstance(t.code, Trigger)):
-        raise ReasoningError("ia_failed", ".relevant_plans needs a trigger term such as {+!g}")
-    trig: Trigger = t.code
+    """``.relevant_plans({+!g}, L)`` (or ``.relevant_plans("+!g", L)``): ``L`` is the list of
+    plans (as plan terms, their labels without sources) whose trigger unifies with ``+!g``; an
+    optional third argument gets their labels."""
+    from agentbox.semantics.messages import _trigger_in
+
+    args = call.args
+    check_arity(".relevant_plans", args, 2, 3)
+    try:
+        trig = _trigger_in(args[0])
+    except Exception:
+        trig = None
+    if trig is None:
+        raise wrong_argument(
+            ".relevant_plans",
+            f"first argument '{jason_text(args[0])}' must follow the syntax of a trigger.",
+        )
     found = [
         p
         for p in call.step.plans.candidates(trig.op, trig.type, trig.literal)
         if unify(p.literal, trig.literal, {}, call.query) is not None
     ]
-    ok = call.bind(1, ListTerm(tuple(CodeTerm(p.plan) for p in found)))
-    if ok and len(call.args) > 2:
-        ok = call.bind(2, ListTerm(tuple(atom(p.name) for p in found)))
+    # jason/stdlib/relevant_plans.java: the sources are removed (the answer of an askHow)
+    shown = [_with_sources(p.plan, [_SELF]) for p in found]
+    ok = call.bind(1, ListTerm(tuple(CodeTerm(p) for p in shown)))
+    if ok and len(args) > 2:
+        labels = tuple(
+            Struct(c.name, (), tuple(a for a in p.annots if not _is_source(a)))
+            for c, p in zip(found, shown, strict=True)
+        )
+        ok = call.bind(2, ListTerm(labels))
     return ok
 
 
 @body_action(".plan_label")
 def plan_label(call: Call) -> bool:
-    """``.plan_label(P, L)``: ``P`` is the plan (as a plan term) labelled ``L``."""
-    label = call.args[1] if len(call.args) > 1 else None
+    """``.plan_label(P, L)``: ``P`` is the plan (as a plan term, its sources included) labelled
+    ``L``; false when there is none."""
+    check_arity(".plan_label", call.args, 2)
+    label = call.args[1]
     if type(label) is not Struct:
-        raise ReasoningError("ia_failed", ".plan_label needs a label as its second argument")
+        return False  # jason/stdlib/plan_label.java looks the term's text up: no plan
     p = call.step.plans.by_label(label.functor)
     if p is None:
         return False

@@ -1,0 +1,184 @@
+"""Plans at run time (``.add_plan``, ``.remove_plan``, ``.relevant_plans``, ``.plan_label``)
+and ``.abolish``, against Jason's ``jason/stdlib`` classes and its ``PlanLibrary``."""
+
+from __future__ import annotations
+
+from agentbox.lang.ast import CodeTerm
+from agentbox.lang.printer import format_term
+from tests.semantics.harness import Run
+from tests.semantics.stdlib.helpers import body, failure, prints
+
+
+def plans(r: Run) -> list[str]:
+    """The agent's plans at the end, as plan terms, without the test's own ``+!g`` plan."""
+    shown = [format_term(CodeTerm(p.plan)) for p in r.final.plans.plans]
+    return [p for p in shown if not p.startswith("{ +!g <-")]
+
+
+class TestAddPlan:
+    def test_adds_a_plan_term_at_the_end(self) -> None:
+        r = body(".add_plan({+!h : true <- .print(new)}); !h", "+!h : false <- .print(old).")
+        assert plans(r) == ["{ +!h : false <- .print(old) }", "{ +!h : true <- .print(new) }"]
+        assert r.outputs == ["new"]  # the added plan is used at once
+
+    def test_adds_a_plan_given_as_text(self) -> None:
+        r = body('.add_plan("@p1 +b(X) : X > 1 <- .print(X)."); +b(2)')
+        assert plans(r) == ["{ @p1 +b(X) : X > 1 <- .print(X) }"]
+        assert r.outputs == ["2"]
+
+    def test_at_the_beginning_it_is_chosen_first(self) -> None:
+        r = body(".add_plan({+!h <- .print(new)}, self, begin); !h", "+!h <- .print(old).")
+        assert plans(r)[0] == "{ +!h <- .print(new) }"
+        assert r.outputs == ["new"]
+
+    def test_a_list_at_the_beginning_ends_up_in_reverse_order(self) -> None:
+        # add_plan.java adds the members one by one, each at the beginning
+        r = body(".add_plan([{@a +!h <- .print(a)}, {@b +!h <- .print(b)}], self, begin); !h")
+        assert plans(r)[:2] == ["{ @b +!h <- .print(b) }", "{ @a +!h <- .print(a) }"]
+        assert r.outputs == ["b"]
+
+    def test_a_list_at_the_end_keeps_its_order(self) -> None:
+        r = body(".add_plan([{@a +!h <- .print(a)}, {@b +!h <- .print(b)}]); !h")
+        assert plans(r) == ["{ @a +!h <- .print(a) }", "{ @b +!h <- .print(b) }"]
+        assert r.outputs == ["a"]
+
+    def test_the_source_annotates_the_label(self) -> None:
+        r = body(".add_plan({@k +!h <- .print(x)}, bob); .plan_label(P, k); .print(P)")
+        assert plans(r) == ["{ @k[source(bob)] +!h <- .print(x) }"]
+        assert r.outputs == ["{ @k[source(bob)] +!h <- .print(x) }"]
+
+    def test_an_equal_plan_only_gets_another_source(self) -> None:
+        # PlanLibrary.add: "If the PL already has a plan equals to p, only a new source is added"
+        r = body(
+            ".add_plan({@k +!h <- .print(x)}, bob); .add_plan({+!h <- .print(x)}, ann);"
+            " .add_plan({@k +!h <- .print(x)}, bob)"
+        )
+        assert plans(r) == ["{ @k[source(ann),source(bob)] +!h <- .print(x) }"]
+
+    def test_a_plan_of_the_program_is_from_self(self) -> None:
+        r = body(".add_plan({+!h <- .print(x)}, bob)", "@k +!h <- .print(x).")
+        assert plans(r) == ["{ @k[source(bob),source(self)] +!h <- .print(x) }"]
+        r = body(".add_plan({+!h <- .print(x)})", "@k +!h <- .print(x).")
+        assert plans(r) == ["{ @k +!h <- .print(x) }"]
+
+    def test_a_label_already_used_by_another_plan_is_an_error(self) -> None:
+        assert failure(".add_plan({@k +!h <- .print(z)})", "@k +!h <- true.") == (
+            "ia_failed",
+            "There already is a plan with label k",
+        )
+
+    def test_wrong_arguments(self) -> None:
+        assert failure(".add_plan(foo)") == (
+            "wrong_arguments",
+            "Wrong argument for internal action '.add_plan': The term 'foo' can not be used as a "
+            "plan for .add_plan.",
+        )
+        kind, message = failure('.add_plan("+!h <- ")')
+        assert kind == "ia_failed" and message.startswith(".add_plan: ")
+        kind, message = failure(".add_plan")
+        assert kind == "wrong_arguments" and "From 1 to 3 arguments are expected" in message
+
+
+class TestRemovePlan:
+    def test_removes_the_plan_with_that_label(self) -> None:
+        r = body(".remove_plan(a); !h", "@a +!h <- .print(a). @b +!h <- .print(b).")
+        assert plans(r) == ["{ @b +!h <- .print(b) }"]
+        assert r.outputs == ["b"]
+
+    def test_a_list_of_labels_and_the_book_s_at_sign_text(self) -> None:
+        r = body(
+            '.remove_plan([a, "@b"])', "@a +!h <- .print(a). @b +!h <- .print(b). @c +!h <- true."
+        )
+        assert plans(r) == ["{ @c +!h }"]
+
+    def test_an_unknown_label_changes_nothing(self) -> None:
+        r = body(".remove_plan(zz); .print(ok)", "@a +!h <- true.")
+        assert (plans(r), r.outputs) == (["{ @a +!h }"], ["ok"])
+
+    def test_only_the_given_source_is_removed(self) -> None:
+        # remove_plan.java: .remove_plan(l1) removes l1[source(self)]; a plan from bob stays
+        r = body(
+            ".add_plan({@k +!h <- .print(k)}, bob); .remove_plan(k); !h;"
+            " .remove_plan(k, bob); .print(gone); !h"
+        )
+        assert r.outputs == ["k", "gone"]
+        assert plans(r) == []
+        assert r.failures == ["no_relevant"]
+
+    def test_a_plan_with_another_source_stays(self) -> None:
+        r = body(".add_plan({+!h <- .print(x)}, bob); .remove_plan(k)", "@k +!h <- .print(x).")
+        assert plans(r) == ["{ @k[source(bob)] +!h <- .print(x) }"]
+
+    def test_a_term_that_is_no_label_is_an_error(self) -> None:
+        assert failure(".remove_plan(3)") == ("ia_failed", ".remove_plan: 3 is not a plan label")
+
+
+class TestRelevantPlans:
+    program = "@a[atomic] +!h(X) <- .print(a).\n@b +!h(1) <- .print(b).\n+!i <- true.\n"
+
+    def test_lists_the_plans_whose_trigger_unifies_and_their_labels(self) -> None:
+        assert prints(".relevant_plans({+!h(2)}, L, N); .print(L); .print(N)", self.program) == [
+            "[{ @a[atomic] +!h(X) <- .print(a) }]",
+            "[a[atomic]]",
+        ]
+        assert prints(".relevant_plans({+!h(_)}, _, N); .print(N)", self.program) == [
+            "[a[atomic],b]"
+        ]
+
+    def test_a_trigger_as_text(self) -> None:
+        assert prints('.relevant_plans("+!i", L, N); .print(N)', self.program) == ["[p2]"]
+
+    def test_no_relevant_plan_is_the_empty_list(self) -> None:
+        assert prints(".relevant_plans({-!h(_)}, L); .print(L)", self.program) == ["[]"]
+
+    def test_the_sources_are_left_out(self) -> None:
+        # relevant_plans.java: "remove sources (this IA is used for communication)"
+        out = prints(".add_plan({@k +!j <- true}, bob); .relevant_plans({+!j}, L, N); .print(L, N)")
+        assert out == ["[{ @k +!j <- true }][k]"]
+
+    def test_the_removal_of_every_plan_of_a_goal(self) -> None:
+        r = body(".relevant_plans({+!h(_)}, _, L); .remove_plan(L)", self.program)
+        assert plans(r) == ["{ +!i }"]
+
+    def test_a_first_argument_that_is_no_trigger_is_an_error(self) -> None:
+        assert failure(".relevant_plans(foo, L)") == (
+            "wrong_arguments",
+            "Wrong argument for internal action '.relevant_plans': first argument 'foo' must "
+            "follow the syntax of a trigger.",
+        )
+
+
+class TestPlanLabel:
+    def test_gives_the_plan_term_of_a_label(self) -> None:
+        out = prints(".plan_label(P, b); .print(P)", "@a +!h <- true.\n@b +!h : x <- .print(b).")
+        assert out == ["{ @b +!h : x <- .print(b) }"]
+
+    def test_fails_for_a_label_of_no_plan(self) -> None:
+        r = body(".plan_label(P, zz); .print(P)")
+        assert (r.outputs, r.failures) == ([], ["ia_failed"])
+        r = body('.plan_label(P, "b"); .print(P)', "@b +!h <- true.")
+        assert (r.outputs, r.failures) == ([], ["ia_failed"])  # a string is no label
+
+    def test_a_removed_plan_put_back_at_the_beginning(self) -> None:
+        r = body(
+            ".plan_label(P, b); .remove_plan(b); !h; .add_plan(P, self, begin); !h",
+            "@a +!h <- .print(a).\n@b +!h : true <- .print(b).",
+        )
+        assert r.outputs == ["a", "b"]
+        assert plans(r)[0] == "{ @b +!h : true <- .print(b) }"
+
+
+class TestAbolish:
+    def test_removes_every_matching_belief_with_an_event_each(self) -> None:
+        r = body(
+            ".abolish(b(_)); .print(ok)",
+            "b(1). b(2)[source(bob)]. c(1).\n-b(X)[source(S)] <- .print(del, X, S).",
+        )
+        assert r.outputs == ["ok", "del1self", "del2bob"]
+        assert not r.believes("b(1)") and not r.believes("b(2)[source(bob)]")
+        assert r.believes("c(1)")
+
+    def test_only_the_beliefs_that_unify(self) -> None:
+        r = body(".abolish(b(1, _))", "b(1, a). b(1, b). b(2, a).")
+        assert not r.believes("b(1,a)") and not r.believes("b(1,b)")
+        assert r.believes("b(2,a)")
