@@ -6,16 +6,20 @@ annotations; ``error`` names the error class (``ia_failed``, ``arith_error``...)
 
 from __future__ import annotations
 
+from typing import Any
+
 __all__ = ["ReasoningError", "RecursionLimit"]
 
 
 class ReasoningError(Exception):
-    """A body formula could not be executed: ``kind`` is Jason's error atom."""
+    """A body formula could not be executed: ``kind`` is Jason's error atom; ``annots`` are
+    more annotations for the failure event (the arguments of ``.fail``)."""
 
-    def __init__(self, kind: str, message: str) -> None:
+    def __init__(self, kind: str, message: str, annots: tuple[Any, ...] = ()) -> None:
         super().__init__(message)
         self.kind = kind
         self.message = message
+        self.annots = annots
 
 
 class RecursionLimit(ReasoningError):

@@ -697,7 +697,7 @@ def exec_int(step: Step) -> None:
             raise ReasoningError("unknown_formula", f"cannot execute {f!r}")
     except ReasoningError as err:
         step.selected = None
-        generate_goal_deletion(step, i, err.kind, err.message, f)
+        generate_goal_deletion(step, i, err.kind, err.message, f, err.annots)
     finally:
         step.selected = None
 
@@ -1023,7 +1023,12 @@ def _find_event_for_failure(
 
 
 def generate_goal_deletion(
-    step: Step, i: Intention, kind: str, message: str, formula: Any = None
+    step: Step,
+    i: Intention,
+    kind: str,
+    message: str,
+    formula: Any = None,
+    extra: tuple[Term, ...] = (),
 ) -> None:
     """Goal failure: the goal of the failing plan (or the nearest below it that has one) gets a
     ``-!g`` event with ``error``, ``error_msg``, ``code``, ``code_src`` and ``code_line``
@@ -1051,6 +1056,9 @@ def generate_goal_deletion(
     fail, intention = found
     lit = fail.literal
     annots = _error_annots(kind, message, code, loc)
+    if extra:  # given annotations replace the default ones of the same name (Jason's fail.java)
+        given = {a.functor for a in extra if type(a) is Struct}
+        annots = (*(a for a in annots if a.functor not in given), *extra)  # type: ignore[attr-defined]
     if type(lit) is Struct:
         lit = lit.with_annots(sorted_annots((*lit.annots, *annots)))
     step.failures += (Failure(kind, shown, where, _trigger_text(im.trigger), False),)

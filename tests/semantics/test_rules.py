@@ -827,10 +827,6 @@ def test_a_failing_internal_action_makes_a_failure_event_with_its_code() -> None
 
 # Jason's stdlib/fail.java: "add all arguments as annotations in the exception" (an
 # error_msg(M) argument becomes the message); JasonException.getErrorTerms appends them.
-@pytest.mark.xfail(
-    strict=True,
-    reason=".fail(reason(r)) loses its argument: stdlib.intentions.fail only reads error(E)",
-)
 def test_the_arguments_of_fail_are_annotations_of_the_failure_event() -> None:
     _, s = first_formula(".fail(reason(r))", "-!g[reason(R)] <- .print(R).")
     assert "reason(r)" in annots(s.events[0])

@@ -18,10 +18,13 @@ from agentbox.lang.ast import (
     Struct,
     Term,
     Trigger,
+    TriggerOp,
     TriggerType,
     Var,
     atom,
 )
+from agentbox.lang.order import sorted_annots
+from agentbox.lang.printer import jason_text
 from agentbox.semantics.calls import Call
 from agentbox.semantics.code import code_terms, resolve_code, substitute_code
 from agentbox.semantics.errors import ReasoningError
@@ -56,6 +59,23 @@ def _event_is_goal(e: Event, goal: Term, q: Query) -> bool:
     )
 
 
+def _topmost_goal(i: Intention, goal: Term, s: Subst, q: Query) -> Subst | None:
+    """``s`` unified with the topmost achievement goal of ``i`` that unifies with ``goal``, as
+    Jason's ``Intention.hasTrigger`` finds it (None: ``i`` has no such goal)."""
+    for im in reversed(i.ims):
+        t = im.trigger
+        if t.type is TriggerType.ACHIEVE and t.is_addition:
+            s1 = unify(goal, t.literal, s, q)
+            if s1 is not None:
+                return s1
+    return None
+
+
+def _suspended_event(w: Waiting) -> Event | None:
+    """The event set aside by ``.suspend`` in ``w`` (None: ``w`` holds no event)."""
+    return w.key if w.reason == "suspended" and type(w.key) is Event else None
+
+
 def drop_intentions_with(step: Step, goal: Term) -> None:
     """Drop every running, waiting or pending intention that has ``goal``."""
     q = step.query
@@ -67,10 +87,22 @@ def drop_intentions_with(step: Step, goal: Term) -> None:
     )
 
 
+def _drop_goal_events(step: Step, goal: Term) -> None:
+    """Remove the events ``+!goal``, also those set aside by ``.suspend`` (Jason's
+    ``drop_desire.dropEvt``: E and PE)."""
+    q = step.query
+    step.events = tuple(e for e in step.events if not _event_is_goal(e, goal, q))
+    step.waiting = tuple(
+        w
+        for w in step.waiting
+        if (e := _suspended_event(w)) is None or not _event_is_goal(e, goal, q)
+    )
+
+
 def drop_desire(step: Step, goal: Term, call: Call | None) -> None:
     """``.drop_desire(G)``: the events for ``+!G`` and the intentions having ``G`` are dropped."""
     q = step.query
-    step.events = tuple(e for e in step.events if not _event_is_goal(e, goal, q))
+    _drop_goal_events(step, goal)
     drop_intentions_with(step, goal)
     if call is not None and _goal_index(call.intention, goal, q) is not None:
         call.done = True
@@ -132,9 +164,7 @@ def drop_all_desires(call: Call) -> bool:
 @body_action(".drop_event")
 def drop_event(call: Call) -> bool:
     """``.drop_event(G)``: remove the events ``+!G`` (their intentions, if any, go too)."""
-    goal = _one_goal(call)
-    q = call.query
-    call.step.events = tuple(e for e in call.step.events if not _event_is_goal(e, goal, q))
+    _drop_goal_events(call.step, _one_goal(call))
     return True
 
 
@@ -148,7 +178,10 @@ def drop_all_events(call: Call) -> bool:
 @body_action(".succeed_goal")
 def succeed_goal(call: Call) -> bool:
     """``.succeed_goal(G)``: ``G`` is taken as achieved wherever it is pursued: its plans (and
-    the subgoals above them) are removed and the plan that posted ``G`` goes on past it."""
+    the subgoals above them) are removed and the plan that posted ``G`` goes on past it. As in
+    Jason's ``succeed_goal``, this holds for the intentions in events, running, waiting for an
+    action, a ``.wait``, an answer or a ``.resume`` (those go back to the queue) and the current
+    one; an event ``+!G`` not yet handled is removed (its intention goes on past ``!G``)."""
     from agentbox.semantics.rules import _advance, clr_int
 
     step = call.step
@@ -156,31 +189,51 @@ def succeed_goal(call: Call) -> bool:
     q = call.query
 
     def succeeded(i: Intention) -> Intention | None:
+        """``i`` with its caller past ``!G`` (None: nothing is left of it)."""
         k = _goal_index(i, goal, q)
-        if k is None:
-            return i
+        assert k is not None
         ims = i.ims[:k]
         if not ims:
             return None
-        done = Intention(i.iid, (*ims[:-1], _advance(ims[-1])))
-        return clr_int(step, done)
+        return clr_int(step, Intention(i.iid, (*ims[:-1], _advance(ims[-1]))))
 
-    running: list[Intention] = []
-    for i in step.running:
-        r = succeeded(i)
-        if r is not None:
-            running.append(r)
+    def past_event(i: Intention) -> Intention | None:
+        """``i``, which posted ``!G``, past it."""
+        return clr_int(step, i.replace_top(_advance(i.top)))
+
+    resumed: list[Intention | None] = []
     events: list[Event] = []
     for e in step.events:
-        if _event_is_goal(e, goal, q):
-            if e.intention is not None:
-                r = clr_int(step, e.intention.replace_top(_advance(e.intention.top)))
-                if r is not None:
-                    running.append(r)
-            continue
-        events.append(e)
-    step.running = tuple(running)
+        ei = e.intention
+        if ei is not None and _goal_index(ei, goal, q) is not None:
+            resumed.append(succeeded(ei))
+        elif _event_is_goal(e, goal, q):
+            if ei is not None:
+                resumed.append(past_event(ei))
+        else:
+            events.append(e)
+    running: list[Intention | None] = [
+        succeeded(i) if _goal_index(i, goal, q) is not None else i for i in step.running
+    ]
+    pending = []
+    for p in step.pending:
+        if _goal_index(p.intention, goal, q) is not None:
+            resumed.append(succeeded(p.intention))
+        else:
+            pending.append(p)
+    waiting = []
+    for w in step.waiting:
+        se = _suspended_event(w)
+        if _goal_index(w.intention, goal, q) is not None:
+            resumed.append(succeeded(w.intention))
+        elif se is not None and _event_is_goal(se, goal, q):
+            resumed.append(past_event(w.intention))
+        else:
+            waiting.append(w)
     step.events = tuple(events)
+    step.running = tuple(i for i in (*running, *resumed) if i is not None)
+    step.pending = tuple(pending)
+    step.waiting = tuple(waiting)
     if _goal_index(call.intention, goal, q) is not None:
         r = succeeded(call.intention)
         if r is not None:
@@ -192,13 +245,16 @@ def succeed_goal(call: Call) -> bool:
 @body_action(".fail_goal")
 def fail_goal(call: Call) -> bool:
     """``.fail_goal(G)``: the plans pursuing ``G`` fail: the subgoals above ``G`` are removed and
-    ``G`` fails as if its plan had failed (``-!G`` with ``error(ia_failed)``)."""
-    from agentbox.semantics.rules import generate_goal_deletion
+    ``G`` fails as if its plan had failed (``-!G`` with ``error(ia_failed)``), wherever it is
+    pursued (as ``.succeed_goal``); an event ``+!G`` not yet handled becomes ``-!G`` (Jason's
+    ``fail_goal.dropInEvent``)."""
+    from agentbox.lang.printer import format_term
+    from agentbox.semantics.rules import _error_annots, generate_goal_deletion
 
     step = call.step
     goal = _one_goal(call)
     q = call.query
-    message = f".fail_goal({call.value(goal)!r})"
+    message = f".fail_goal({format_term(call.value(goal))})"
 
     def failed(i: Intention) -> bool:
         k = _goal_index(i, goal, q)
@@ -207,28 +263,61 @@ def fail_goal(call: Call) -> bool:
         generate_goal_deletion(step, Intention(i.iid, i.ims[: k + 1]), "ia_failed", message)
         return True
 
+    def failure_event(e: Event) -> Event:
+        """The event ``+!G`` turned into ``-!G``, with the annotations of a failure."""
+        lit = e.trigger.literal
+        if type(lit) is Struct:
+            annots = _error_annots("ia_failed", message, None, None)
+            lit = lit.with_annots(sorted_annots((*lit.annots, *annots)))
+        return Event(Trigger(TriggerOp.DEL, TriggerType.ACHIEVE, lit), e.intention)
+
+    # Jason's order: the events, the running intentions, the current one, PA, PI
+    events = list(step.events)
+    step.events = ()
+    kept: list[Event] = []
+    for e in events:
+        if e.intention is not None and failed(e.intention):
+            continue
+        kept.append(failure_event(e) if _event_is_goal(e, goal, q) else e)
+    step.events = (*kept, *step.events)
     step.running = tuple(i for i in step.running if not failed(i))
-    step.waiting = tuple(w for w in step.waiting if not failed(w.intention))
-    step.pending = tuple(p for p in step.pending if not failed(p.intention))
     if _goal_index(call.intention, goal, q) is not None:
         failed(call.intention)
         call.done = True
+    step.pending = tuple(p for p in step.pending if not failed(p.intention))
+    waiting = []
+    for w in step.waiting:
+        if failed(w.intention):
+            continue
+        se = _suspended_event(w)
+        if se is not None and _event_is_goal(se, goal, q):
+            w = Waiting(w.intention, w.reason, w.until, failure_event(se))
+        waiting.append(w)
+    step.waiting = tuple(waiting)
     return True
 
 
 @body_action(".fail")
 def fail(call: Call) -> bool:
     """``.fail``: the current plan fails (``error(ia_failed)`` and, as Jason's, an empty
-    ``error_msg``); ``.fail(error(E), ...)`` names the error. In a context it has no answer."""
+    ``error_msg``); ``.fail(error(E), error_msg(M), reason(R), ...)`` names the error and its
+    message (Jason's default message with arguments: "fail"), and every other argument is an
+    annotation of the failure event too (``fail.java``). In a context it has no answer."""
     if call.im is None:
         return False
     kind = "ia_failed"
+    message = "fail" if call.args else ""
+    extra: list[Term] = []
     for a in call.args:
-        if type(a) is Struct and a.functor == "error" and len(a.args) == 1:
-            err = a.args[0]
-            kind = getattr(err, "functor", kind)
-            break
-    raise ReasoningError(kind, "")
+        if type(a) is Struct and len(a.args) == 1 and a.functor in ("error", "error_msg"):
+            if a.functor == "error" and kind == "ia_failed":
+                kind = getattr(a.args[0], "functor", kind)
+            elif a.functor == "error_msg":
+                m = a.args[0]
+                message = m.value if type(m) is String else jason_text(m)
+        elif type(a) is Struct:
+            extra.append(a)
+    raise ReasoningError(kind, message, tuple(extra))
 
 
 @body_action(".wait", context=False)
@@ -268,56 +357,105 @@ def wait(call: Call) -> bool:
     return True
 
 
+# the waits that .suspend(G) sets aside (an intention waiting for an answer is not suspended:
+# the answer would be lost; in Jason the answer resumes it, suspended or not)
+_SUSPENDABLE = frozenset({"wait", "event", "condition"})
+
+
 @body_action(".suspend", context=False)
 def suspend(call: Call) -> bool:
     """``.suspend(G)``: the intentions that have ``G`` wait until ``.resume(G)``; without
-    argument, the current intention."""
+    argument, the current intention. As Jason's ``suspend``: running intentions, those in a
+    ``.wait`` (resumed, they wait again for what is left of it), those in an event (the event
+    waits too) and the current one, which goes on past its ``.suspend`` when resumed.
+    Intentions waiting for an action's result or an answer, and events ``+!G`` without an
+    intention, are not suspended (see docs/stdlib.md)."""
     step = call.step
     if not call.args:
         call.suspend("suspended", 0, None)
         return True
     goal = _one_goal(call)
     q = call.query
+    waiting = [
+        Waiting(w.intention, "suspended", 0, w)
+        if w.reason in _SUSPENDABLE and _goal_index(w.intention, goal, q) is not None
+        else w
+        for w in step.waiting
+    ]
     keep: list[Intention] = []
     for i in step.running:
         if _goal_index(i, goal, q) is not None:
-            step.waiting += (Waiting(i, "suspended", 0, goal),)
+            waiting.append(Waiting(i, "suspended", 0, goal))
         else:
             keep.append(i)
     step.running = tuple(keep)
+    events: list[Event] = []
+    for e in step.events:
+        ei = e.intention
+        if ei is not None and (_event_is_goal(e, goal, q) or _goal_index(ei, goal, q) is not None):
+            waiting.append(Waiting(ei, "suspended", 0, e))
+        else:
+            events.append(e)
+    step.events = tuple(events)
+    step.waiting = tuple(waiting)
     if _goal_index(call.intention, goal, q) is not None:
-        call.suspend("suspended", 0, goal)
+        call.suspend("suspended", 0, None)  # resumed past this .suspend
     return True
 
 
 @body_action(".resume")
 def resume(call: Call) -> bool:
-    """``.resume(G)``: suspended intentions that have ``G`` run again."""
+    """``.resume(G)``: suspended intentions that have ``G`` go on: back to the queue, to what
+    they were waiting for, or their event back to the queue of events."""
+    from agentbox.semantics.rules import _advance
+
     goal = _one_goal(call)
     step = call.step
     q = call.query
     keep: list[Waiting] = []
     for w in step.waiting:
-        if w.reason == "suspended" and _goal_index(w.intention, goal, q) is not None:
-            i = w.intention
-            if w.key is None:  # suspended by a plain .suspend: it was at that formula
-                from agentbox.semantics.rules import _advance
-
-                i = i.replace_top(_advance(i.top))
-            step.running += (i,)
-        else:
+        e = _suspended_event(w)
+        if w.reason != "suspended" or not (
+            _goal_index(w.intention, goal, q) is not None
+            or (e is not None and _event_is_goal(e, goal, q))
+        ):
             keep.append(w)
+            continue
+        i = w.intention
+        key = w.key
+        if key is None:  # suspended at its own .suspend: it goes on past it
+            step.running += (i.replace_top(_advance(i.top)),)
+        elif e is not None:
+            step.events += (e,)
+        elif type(key) is Waiting:  # it was waiting: it waits again, unless its time is over
+            if key.reason == "wait" and 0 < key.until <= step.clock:
+                step.running += (i.replace_top(_advance(i.top)),)
+            else:
+                keep.append(key)
+        else:
+            step.running += (i,)
     step.waiting = tuple(keep)
     return True
 
 
 def _all_intentions(step: Step) -> list[Intention]:
-    out = list(step.running)
-    out.extend(e.intention for e in step.events if e.intention is not None)
-    out.extend(p.intention for p in step.pending)
-    out.extend(w.intention for w in step.waiting)
-    if step.selected is not None:
-        out.append(step.selected)
+    """Every intention, once, in the order of Jason's ``Circumstance.getAllIntentions``: that
+    of the event being handled, the selected one, those in events, waiting for an action,
+    waiting otherwise, running."""
+    live = [step.selected] if step.selected is not None else []
+    live.extend(e.intention for e in step.events if e.intention is not None)
+    live.extend(p.intention for p in step.pending)
+    live.extend(w.intention for w in step.waiting)
+    live.extend(step.running)
+    event_i = step.event.intention if step.event is not None else None
+    if event_i is not None:  # its current version, if it already has the plan for the event
+        live.insert(0, next((i for i in live if i.iid == event_i.iid), event_i))
+    out: list[Intention] = []
+    seen: set[int] = set()
+    for i in live:
+        if i.iid not in seen:
+            seen.add(i.iid)
+            out.append(i)
     return out
 
 
@@ -328,12 +466,16 @@ def _current(q: Query) -> list[Intention]:
 
 @internal_action(".desire")
 def desire(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
-    """``.desire(G)``: ``G`` is a desire — an event ``+!G`` waits, or an intention has ``G``."""
+    """``.desire(G)``: ``G`` is a desire — the event being handled or an event waiting is
+    ``+!G``, or an intention has ``G`` (Jason's ``desire.allDesires``)."""
     goal = args[0]
     step = q.step
     if step is None:
         return
-    for e in step.events:
+    events = list(step.events)
+    if step.event is not None:
+        events.insert(0, step.event)
+    for e in events:
         t = e.trigger
         if t.type is TriggerType.ACHIEVE and t.is_addition:
             s1 = unify(goal, t.literal, s, q)
@@ -344,30 +486,34 @@ def desire(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
 
 @internal_action(".intend")
 def intend(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
-    """``.intend(G)``: some intention has a plan for the goal ``G``."""
+    """``.intend(G)``: some intention has a plan for the goal ``G``; one answer per intention,
+    its topmost such plan (Jason's ``intend.allIntentions``)."""
     goal = args[0]
     for i in _current(q):
-        for im in i.ims:
-            t = im.trigger
-            if t.type is TriggerType.ACHIEVE and t.is_addition:
-                s1 = unify(goal, t.literal, s, q)
-                if s1 is not None:
-                    yield s1
+        s1 = _topmost_goal(i, goal, s, q)
+        if s1 is not None:
+            yield s1
 
 
 @internal_action(".suspended")
 def suspended(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
-    """``.suspended(G, R)``: an intention with the goal ``G`` is set aside for reason ``R``."""
+    """``.suspended(G, R)``: an intention with the goal ``G`` is set aside: waiting for an action
+    (``R`` is the string ``"act"``, as in Jason) or for another reason (``R`` is ``suspended``,
+    ``wait``, ``event``, ``condition`` or ``answer``). One answer: the first such intention, as
+    Jason's ``suspended`` (intentions waiting for an action first, then the others)."""
     step = q.step
     if step is None:
         return
-    for w in step.waiting:
-        for im in w.intention.ims:
-            s1 = unify(args[0], im.trigger.literal, s, q)
-            if s1 is not None and len(args) > 1:
-                s1 = unify(args[1], atom(w.reason), s1, q)
+    found: list[tuple[Intention, Term]] = [(p.intention, String("act")) for p in step.pending]
+    found.extend((w.intention, atom(w.reason)) for w in step.waiting if _suspended_event(w) is None)
+    for i, reason in found:
+        s1 = _topmost_goal(i, args[0], s, q)
+        if s1 is not None:
+            if len(args) > 1:
+                s1 = unify(args[1], reason, s1, q)
             if s1 is not None:
                 yield s1
+            return
 
 
 def _state_of(i: Intention, step: Step) -> Term:
@@ -458,18 +604,11 @@ def intention(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
 @body_action(".current_intention", context=False)
 def current_intention(call: Call) -> bool:
     """``.current_intention(intention(Id, Stack))``: the running intention, its identifier and
-    its stack of ``im(Label, Trigger)`` from the top down."""
+    its stack of intended means from the top down, each ``im(Label, {Trigger}, {Body}, Map)`` as
+    for ``.intention`` (Jason's ``Intention.getAsTerm``)."""
     i = call.intention
-    stack = ListTerm(
-        tuple(
-            Struct("im", (atom(im.plan.name), _trigger_term(im.trigger))) for im in reversed(i.ims)
-        )
-    )
+    stack = ListTerm(tuple(_im_term(im, call.query) for im in reversed(i.ims)))
     return call.bind(0, Struct("intention", (Number(i.iid), stack)))
-
-
-def _trigger_term(t: Trigger) -> Term:
-    return CodeTerm(t)
 
 
 @body_action(".stopMAS")
