@@ -221,3 +221,28 @@ def abolish(call: Call) -> bool:
                 step.events += (Event(Trigger(TriggerOp.DEL, TriggerType.BELIEF, removed)),)
     step.set_beliefs(bb)
     return True
+
+
+@body_action(".list_plans")
+def list_plans(call: Call) -> bool:
+    """``.list_plans`` prints every plan of the library, ``.list_plans({+!g(_)})`` those whose
+    trigger unifies with the one given (Jason's ``list_plans.java``), a plan per line."""
+    from agentbox.lang.printer import format_term
+    from agentbox.semantics.messages import _trigger_in
+
+    args = call.args
+    check_arity(".list_plans", args, 0, 1)
+    trig = _trigger_in(args[0]) if args else None
+    if args and trig is None:
+        raise wrong_argument(
+            ".list_plans", f"the argument '{jason_text(args[0])}' must be a trigger term."
+        )
+    for p in call.step.plans.plans:
+        if trig is not None and (
+            p.op is not trig.op
+            or p.ttype is not trig.type
+            or unify(p.literal, trig.literal, {}, call.query) is None
+        ):
+            continue
+        call.step.outputs += (format_term(CodeTerm(p.plan))[2:-2] + ".",)
+    return True

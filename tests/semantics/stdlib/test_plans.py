@@ -182,3 +182,26 @@ class TestAbolish:
         r = body(".abolish(b(1, _))", "b(1, a). b(1, b). b(2, a).")
         assert not r.believes("b(1,a)") and not r.believes("b(1,b)")
         assert r.believes("b(2,a)")
+
+
+# ---- .list_plans (jason/stdlib/list_plans.java) ------------------------------------------
+
+LISTED = "+!h(1) : true <- .print(x); .print(y).\n+!h(2).\n+b <- .print(b).\n"
+
+
+def test_list_plans_prints_every_plan_one_per_line() -> None:
+    assert prints(".list_plans", LISTED) == [
+        "+!h(1) : true <- .print(x); .print(y).",
+        "+!h(2).",
+        "+b <- .print(b).",
+        "+!g <- .list_plans.",
+    ]
+
+
+def test_list_plans_with_a_trigger_prints_the_plans_it_unifies_with() -> None:
+    assert prints(".list_plans({+!h(2)})", LISTED) == ["+!h(2)."]
+    assert prints(".list_plans({-!h(_)})", LISTED) == []
+
+
+def test_list_plans_of_something_not_a_trigger_is_an_error() -> None:
+    assert failure(".list_plans(foo)", LISTED)[0] == "wrong_arguments"
