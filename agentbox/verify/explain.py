@@ -149,8 +149,8 @@ def format_steps(doc: dict[str, Any], *, world: bool = True) -> str:
                 lines.append(f"  forgets    {b}")
         for f in rec["failures"]:
             lines.append(
-                f"  failure    {f['message']}"
-                + ("; the intention is dropped" if f["dropped"] else "")
+                f"  failure    {f['goal']}: {f['message']}"
+                + ("; its intention is dropped" if f["dropped"] else "")
             )
         if rec.get("atoms"):
             lines.append("  atoms      " + ", ".join(rec["atoms"]))

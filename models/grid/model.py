@@ -95,6 +95,15 @@ def load_scenario(path: Path) -> Scenario:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
     except (OSError, tomllib.TOMLDecodeError) as e:
         raise ScenarioError(f"{path}: {e}") from None
+    try:
+        return _scenario(path, data)
+    except (TypeError, ValueError, AttributeError) as e:
+        # a setting of the wrong kind (a number where a list of cells goes, ...)
+        raise ScenarioError(f"{path}: a setting has the wrong type ({e})") from None
+
+
+def _scenario(path: Path, data: dict[str, Any]) -> Scenario:
+    """The scenario a parsed scenario file describes, its names checked."""
 
     def need(table: str, key: str) -> Any:
         try:
@@ -114,6 +123,8 @@ def load_scenario(path: Path) -> Scenario:
     world = data.get("world", {})
 
     def cell_list(names: list[str], what: str) -> frozenset[str]:
+        if not isinstance(names, list):
+            raise ScenarioError(f"{path}: {what} must be a list of cell names")
         for n in names:
             if n not in cells:
                 raise ScenarioError(f"{path}: {what} names an unknown cell {n}")

@@ -944,3 +944,21 @@ def test_internal_action_in_a_context(tmp_path: Path) -> None:
     write(tmp_path, "me.asl", "!hi.\n+!hi : .my_name(Me) <- .print(Me).\n")
     r = agentbox("me.asl", cwd=tmp_path)
     assert (r.returncode, r.stdout) == (0, "[me] me\n")
+
+
+GRID_MODEL = Path(__file__).resolve().parents[2] / "models" / "grid"
+
+
+def test_bad_scenario_files_are_bad_input(tmp_path: Path) -> None:
+    good = (GRID_MODEL / "scenarios" / "mission.toml").read_text()
+    for name, text, word in (
+        ("not_toml.toml", "[grid\n", "not_toml.toml"),
+        ("no_rows.toml", good.replace("rows", "lines", 1), "missing [grid] rows"),
+        ("int_cells.toml", good.replace('obstacles = ["j"]', "obstacles = 3"), "must be a list"),
+        ("bad_cell.toml", good.replace('obstacles = ["j"]', "obstacles = ['z9']"), "cell z9"),
+        ("bad_battery.toml", good.replace("low = 3", "low = 'x'"), "wrong type"),
+    ):
+        write(tmp_path, name, text)
+        r = agentbox(str(GRID_MODEL), "--scenario", str(tmp_path / name), cwd=tmp_path)
+        assert_bad_input(r, word)
+        assert len(lines(r.stderr)) == 1, r.stderr
