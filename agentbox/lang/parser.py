@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import gc
 import threading
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -321,6 +321,20 @@ def _parse(text: str, start: str, file: str) -> Any:
         src = lines[line - 1] if 0 < line <= len(lines) else None
         return AgentSpeakSyntaxError(message, file, line, column, src)
 
+    # Tokens and AST are acyclic: pausing the cycle collector while they are built saves the
+    # repeated full collections a large program would otherwise trigger.
+    gc_was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        return _parse_tokens(text, lines, start, file, error)
+    finally:
+        if gc_was_enabled:
+            gc.enable()
+
+
+def _parse_tokens(
+    text: str, lines: list[str], start: str, file: str, error: Callable[[str, int, int], Exception]
+) -> Any:
     try:
         tokens = tokenize(text)
     except LexError as e:
@@ -333,10 +347,6 @@ def _parse(text: str, start: str, file: str) -> Any:
         _builder.file = file
         _builder.lines = lines
         _builder.prefix_nots.clear()
-        # The AST is acyclic: pausing the cycle collector while it is built saves the
-        # repeated full collections a large program would otherwise trigger.
-        gc_was_enabled = gc.isenabled()
-        gc.disable()
         try:
             return _drive(tables, tokens, start, end)
         except _Unexpected as e:
@@ -355,9 +365,6 @@ def _parse(text: str, start: str, file: str) -> Any:
             raise error(msg, tok.line, tok.column) from None
         except RecursionError:
             raise error("the text is nested too deeply to process", 1, 1) from None
-        finally:
-            if gc_was_enabled:
-                gc.enable()
 
 
 _CLAUSE_STARTS = frozenset({"PLUS", "MINUS", "CARET", "AT"})
