@@ -7,7 +7,7 @@ from __future__ import annotations
 import pytest
 
 from agentbox.lang.parser import parse_term
-from agentbox.semantics.stdlib.io import FormatError, java_format
+from agentbox.semantics.stdlib.formatting import FormatError, java_format
 from tests.semantics.stdlib.helpers import failure, prints
 
 
