@@ -51,7 +51,7 @@ from agentbox.semantics.terms import free_vars, resolve, substitute, unify
 if TYPE_CHECKING:
     from agentbox.semantics.step import Step
 
-__all__ = ["PERFORMATIVES", "handle_message", "send"]
+__all__ = ["PERFORMATIVES", "handle_message", "send", "trigger_in"]
 
 PERFORMATIVES = frozenset(
     {
@@ -167,7 +167,7 @@ def handle_message(step: Step, msg: Message) -> None:
         if isinstance(label, str):
             step.plans = step.plans.remove(label)
     elif ilf == "askHow":
-        trigger = _trigger_in(content)
+        trigger = trigger_in(content)
         found: list[Term] = []
         if trigger is not None:
             for p in step.plans.candidates(trigger.op, trigger.type, trigger.literal):
@@ -270,7 +270,7 @@ def _plans_in(content: Term) -> list[Plan]:
     return plans
 
 
-def _trigger_in(content: Term) -> Trigger | None:
+def trigger_in(content: Term) -> Trigger | None:
     if type(content) is CodeTerm:
         code = content.code
         if isinstance(code, Trigger):
@@ -287,5 +287,5 @@ def _trigger_in(content: Term) -> Trigger | None:
         from agentbox.lang.parser import parse_term
 
         parsed = parse_term("{" + content.value + "}")
-        return _trigger_in(parsed)
+        return trigger_in(parsed)
     return None

@@ -157,12 +157,12 @@ def relevant_plans(call: Call) -> bool:
     """``.relevant_plans({+!g}, L)`` (or ``.relevant_plans("+!g", L)``): ``L`` is the list of
     plans (as plan terms, their labels without sources) whose trigger unifies with ``+!g``; an
     optional third argument gets their labels."""
-    from agentbox.semantics.messages import _trigger_in
+    from agentbox.semantics.messages import trigger_in
 
     args = call.args
     check_arity(".relevant_plans", args, 2, 3)
     try:
-        trig = _trigger_in(args[0])
+        trig = trigger_in(args[0])
     except Exception:
         trig = None
     if trig is None:
@@ -228,11 +228,11 @@ def list_plans(call: Call) -> bool:
     """``.list_plans`` prints every plan of the library, ``.list_plans({+!g(_)})`` those whose
     trigger unifies with the one given (Jason's ``list_plans.java``), a plan per line."""
     from agentbox.lang.printer import format_term
-    from agentbox.semantics.messages import _trigger_in
+    from agentbox.semantics.messages import trigger_in
 
     args = call.args
     check_arity(".list_plans", args, 0, 1)
-    trig = _trigger_in(args[0]) if args else None
+    trig = trigger_in(args[0]) if args else None
     if args and trig is None:
         raise wrong_argument(
             ".list_plans", f"the argument '{jason_text(args[0])}' must be a trigger term."
