@@ -271,21 +271,17 @@ def _plans_in(content: Term) -> list[Plan]:
 
 
 def trigger_in(content: Term) -> Trigger | None:
+    """The trigger a term names: a trigger term (``{+!g}``, ``{+b}``) or its text (``"+!g"``);
+    None when it names none."""
     if type(content) is CodeTerm:
-        code = content.code
-        if isinstance(code, Trigger):
-            return code
-        if isinstance(code, tuple) and len(code) == 1 and isinstance(code[0], Deed):
-            from agentbox.lang.ast import DeedKind
-
-            d = code[0]
-            if d.kind is DeedKind.ADD_BEL:
-                return Trigger(TriggerOp.ADD, TriggerType.BELIEF, d.term)
-            if d.kind is DeedKind.DEL_BEL:
-                return Trigger(TriggerOp.DEL, TriggerType.BELIEF, d.term)
+        return content.as_trigger()
     if type(content) is String:
+        from agentbox.lang.errors import AgentSpeakSyntaxError
         from agentbox.lang.parser import parse_term
 
-        parsed = parse_term("{" + content.value + "}")
+        try:
+            parsed = parse_term("{" + content.value + "}")
+        except AgentSpeakSyntaxError:
+            return None
         return trigger_in(parsed)
     return None

@@ -161,10 +161,7 @@ def relevant_plans(call: Call) -> bool:
 
     args = call.args
     check_arity(".relevant_plans", args, 2, 3)
-    try:
-        trig = trigger_in(args[0])
-    except Exception:
-        trig = None
+    trig = trigger_in(args[0])
     if trig is None:
         raise wrong_argument(
             ".relevant_plans",

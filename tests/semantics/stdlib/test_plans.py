@@ -205,3 +205,8 @@ def test_list_plans_with_a_trigger_prints_the_plans_it_unifies_with() -> None:
 
 def test_list_plans_of_something_not_a_trigger_is_an_error() -> None:
     assert failure(".list_plans(foo)", LISTED)[0] == "wrong_arguments"
+
+
+def test_a_trigger_text_that_does_not_parse_is_an_error_not_a_crash() -> None:
+    assert failure('.list_plans("+!(")', LISTED)[0] == "wrong_arguments"
+    assert failure('.relevant_plans("+!(", L)', LISTED)[0] == "wrong_arguments"
