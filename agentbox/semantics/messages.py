@@ -258,15 +258,21 @@ def _resume_asker(step: Step, intention: object, msg: Message, sender: str) -> N
 
 
 def _plans_in(content: Term) -> list[Plan]:
+    """The plans told by ``tellHow``: plan terms, or their text (text that is not a plan is
+    left out, as Jason's kqmlPlans only log it)."""
+    from agentbox.lang.errors import AgentSpeakSyntaxError
+    from agentbox.lang.parser import parse_plan
+
     items = content.items if type(content) is ListTerm else (content,)
     plans: list[Plan] = []
     for t in items:
         if type(t) is CodeTerm and isinstance(t.code, Plan):
             plans.append(t.code)
         elif type(t) is String:
-            from agentbox.lang.parser import parse_plan
-
-            plans.append(parse_plan(t.value, "<tellHow>"))
+            try:
+                plans.append(parse_plan(t.value, "<tellHow>"))
+            except AgentSpeakSyntaxError:
+                continue
     return plans
 
 

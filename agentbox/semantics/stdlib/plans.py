@@ -115,9 +115,13 @@ def _label_name(t: Term, action: str) -> str:
         return t.functor
     if type(t) is String and t.value.startswith("@"):
         # jason/stdlib/remove_plan.java: "@label", as in the Jason book
+        from agentbox.lang.errors import AgentSpeakSyntaxError
         from agentbox.lang.parser import parse_term
 
-        parsed = parse_term(t.value[1:])
+        try:
+            parsed = parse_term(t.value[1:])
+        except AgentSpeakSyntaxError:
+            parsed = None
         if type(parsed) is Struct:
             return parsed.functor
     if type(t) is CodeTerm and isinstance(t.code, Plan) and isinstance(t.code.label, str):

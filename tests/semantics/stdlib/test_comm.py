@@ -323,6 +323,15 @@ def test_tell_how_adds_plans_given_as_text_or_plan_terms() -> None:
     assert s.out == ["[b] hi"]
 
 
+def test_tell_how_of_text_that_is_no_plan_adds_nothing_and_the_receiver_goes_on() -> None:
+    s = System(
+        ("a", '!g. +!g <- .send(b, tellHow, "+!h <- .print(("); .send(b, achieve, k).'),
+        ("b", "+!k <- .print(still_here)."),
+    )
+    assert s.plans("b") == ["{ +!k <- .print(still_here) }"]
+    assert s.out == ["[b] still_here"]
+
+
 def test_untell_how_removes_the_plan_with_that_label() -> None:
     s = System(
         ("a", "!g. +!g <- .send(b, untellHow, hp)."),

@@ -210,3 +210,4 @@ def test_list_plans_of_something_not_a_trigger_is_an_error() -> None:
 def test_a_trigger_text_that_does_not_parse_is_an_error_not_a_crash() -> None:
     assert failure('.list_plans("+!(")', LISTED)[0] == "wrong_arguments"
     assert failure('.relevant_plans("+!(", L)', LISTED)[0] == "wrong_arguments"
+    assert failure('.remove_plan("@(")', LISTED)[0] == "ia_failed"
