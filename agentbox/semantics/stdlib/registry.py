@@ -31,6 +31,7 @@ from collections.abc import Callable, Iterator
 from typing import Any, TypeVar
 
 from agentbox.lang.ast import Term
+from agentbox.semantics.errors import ReasoningError
 
 __all__ = [
     "BODY_ACTIONS",
@@ -59,10 +60,53 @@ def internal_action(*names: str) -> Callable[[F], F]:
 
     def register(fn: F) -> F:
         for name in names:
-            QUERY_ACTIONS[name] = fn
+            QUERY_ACTIONS[name] = _guarded_query(name, fn)
         return fn
 
     return register
+
+
+def _as_reasoning_error(name: str, e: Exception) -> ReasoningError:
+    """An action's unexpected exception as the failure Jason makes of it (its TransitionSystem
+    turns any exception of an internal action into ``ia_failed``): too few arguments as
+    Jason's ``wrong_arguments``."""
+    if isinstance(e, IndexError):
+        return ReasoningError(
+            "wrong_arguments",
+            f"The internal action '{name}' has not received the required number of argument(s).",
+        )
+    return ReasoningError("ia_failed", f"{name}: {type(e).__name__}: {e}")
+
+
+def _guarded_query(name: str, fn: Callable[..., Iterator[Any]]) -> Callable[..., Iterator[Any]]:
+    def guarded(args: Any, s: Any, q: Any) -> Iterator[Any]:
+        try:
+            yield from fn(args, s, q)
+        except ReasoningError:
+            raise
+        except Exception as e:
+            raise _as_reasoning_error(name, e) from e
+
+    guarded.__wrapped__ = fn  # type: ignore[attr-defined]
+    guarded.__doc__ = fn.__doc__
+    return guarded
+
+
+def _guarded_body(name: str, fn: Callable[..., Any]) -> Callable[..., Any]:
+    def guarded(call: Any) -> Any:
+        try:
+            result = fn(call)
+        except ReasoningError:
+            raise
+        except Exception as e:
+            raise _as_reasoning_error(name, e) from e
+        if result is True or result is False or result is None:
+            return result
+        return _guarded_query(name, lambda *_: result)(None, None, None)
+
+    guarded.__wrapped__ = fn  # type: ignore[attr-defined]
+    guarded.__doc__ = fn.__doc__
+    return guarded
 
 
 def body_action(*names: str, context: bool = True) -> Callable[[F], F]:
@@ -71,7 +115,7 @@ def body_action(*names: str, context: bool = True) -> Callable[[F], F]:
 
     def register(fn: F) -> F:
         for name in names:
-            BODY_ACTIONS[name] = fn
+            BODY_ACTIONS[name] = _guarded_body(name, fn)
             if context:
                 NOT_IN_CONTEXT.discard(name)
             else:
