@@ -39,6 +39,7 @@ from agentbox.lang.ast import (
 from agentbox.lang.order import order_key, sorted_annots
 from agentbox.semantics.beliefs import SOURCE_PERCEPT, SOURCE_SELF, BeliefBase, has_source
 from agentbox.semantics.errors import ReasoningError
+from agentbox.semantics.fork import Join, exec_fork, exec_join
 from agentbox.semantics.logic import Query, solve, solve_first
 from agentbox.semantics.state import IM, Cont, Event, Intention, PendingAction, Waiting
 from agentbox.semantics.step import (
@@ -692,7 +693,10 @@ def exec_int(step: Step) -> None:
         elif type(f) is For or type(f) is _ForEach:
             _exec_for(step, i, im, f)
         elif type(f) is Fork:
-            raise ReasoningError("unsupported", "the |&| and ||| operators are not supported yet")
+            exec_fork(step, i, im, f)
+        elif type(f) is Join:
+            if exec_join(step, i, im, f):
+                _continue(step, i, _advance(im))
         else:
             raise ReasoningError("unknown_formula", f"cannot execute {f!r}")
     except ReasoningError as err:
@@ -993,7 +997,7 @@ def _error_annots(kind: str, message: str, code: Term | None, loc: Any) -> tuple
 
 def _find_event_for_failure(
     step: Step, i: Intention, trigger: Trigger
-) -> tuple[Trigger, Intention] | None:
+) -> tuple[Trigger, Intention, int] | None:
     """Jason's findEventForFailure: from the top of the intention down, the first goal that has
     a ``-!g`` plan (by functor and arity); the fail event carries the whole intention. For a
     failure inside a failure plan ``-!g`` the search starts below the plans for ``g`` (the
@@ -1018,8 +1022,26 @@ def _find_event_for_failure(
         pos += 1
         t = ims[last - pos].trigger
     if t.is_goal and plans.has_candidate(TriggerOp.DEL, t.type, t.literal):
-        return Trigger(TriggerOp.DEL, t.type, t.literal), i
+        return Trigger(TriggerOp.DEL, t.type, t.literal), i, last - pos
     return None
+
+
+def _fork_failure(step: Step, i: Intention, handled_at: int | None) -> bool:
+    """A failure in a branch of a fork (``jason/stdlib/fork.java``, ForkIntention): handled at
+    or below the plan holding the fork (or not at all), it ends the other branches of a
+    ``|&|``; a branch of a ``|||`` just ends, the others go on. True: no failure event."""
+    from agentbox.semantics.fork import drop_other_branches, fork_point
+
+    fp = fork_point(i)
+    if fp is None:
+        return False
+    k, join = fp
+    if handled_at is not None and handled_at > k:
+        return False  # handled inside the branch
+    if join.every:
+        drop_other_branches(step, join.fid, i.iid)
+        return False
+    return True
 
 
 def generate_goal_deletion(
@@ -1036,6 +1058,7 @@ def generate_goal_deletion(
     event was generated")."""
     im = i.top
     found = _find_event_for_failure(step, i, im.trigger)
+    ended = _fork_failure(step, i, found[2] if found is not None else None)
     code = None
     loc = None
     if isinstance(formula, Deed):
@@ -1050,10 +1073,10 @@ def generate_goal_deletion(
     # the text for people: Jason's error_msg, or what failed when it has none (.fail)
     shown = message or (f"{_show(code)} failed" if code is not None else kind)
     step.fired |= FAIL
-    if found is None:
-        step.failures += (Failure(kind, shown, where, _trigger_text(im.trigger), True),)
+    if found is None or ended:
+        step.failures += (Failure(kind, shown, where, _trigger_text(im.trigger), not ended),)
         return
-    fail, intention = found
+    fail, intention, _ = found
     lit = fail.literal
     annots = _error_annots(kind, message, code, loc)
     if extra:  # given annotations replace the default ones of the same name (Jason's fail.java)
@@ -1068,19 +1091,21 @@ def generate_goal_deletion(
 def _goal_deletion_from_event(step: Step, e: Event, kind: str, message: str) -> None:
     """A goal with no (applicable) plan fails: Jason's generateGoalDeletionFromEvent."""
     t = e.trigger
-    found: tuple[Trigger, Intention | None] | None = None
+    found: tuple[Trigger, Intention | None, int] | None = None
+    i = e.intention
     if t.is_goal and t.is_addition and step.plans.has_candidate(TriggerOp.DEL, t.type, t.literal):
-        found = (Trigger(TriggerOp.DEL, t.type, t.literal), e.intention)
-    elif e.intention is not None:
+        found = (Trigger(TriggerOp.DEL, t.type, t.literal), i, len(i.ims) if i else 0)
+    elif i is not None:
         # Jason's Intention.findEventForFailure: after the event's own goal, the goals of the
         # intention that posted it, from its top down (a -!g event starts below g's plans)
-        start = t if not t.is_addition else e.intention.top.trigger
-        found = _find_event_for_failure(step, e.intention, start)
+        start = t if not t.is_addition else i.top.trigger
+        found = _find_event_for_failure(step, i, start)
+    ended = i is not None and _fork_failure(step, i, found[2] if found is not None else None)
     where = _loc_of(t.literal)
-    if found is None:
-        step.failures += (Failure(kind, message, where, _trigger_text(t), True),)
+    if found is None or ended:
+        step.failures += (Failure(kind, message, where, _trigger_text(t), not ended),)
         return
-    fail, intention = found
+    fail, intention, _ = found
     lit = fail.literal
     if type(lit) is Struct:
         lit = lit.with_annots(
