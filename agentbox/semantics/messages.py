@@ -45,7 +45,7 @@ from agentbox.lang.order import sorted_annots
 from agentbox.semantics.beliefs import source
 from agentbox.semantics.errors import ReasoningError
 from agentbox.semantics.logic import solve, solve_first
-from agentbox.semantics.state import Event, Message
+from agentbox.semantics.state import Event, Intention, Message, Waiting
 from agentbox.semantics.terms import free_vars, resolve, substitute, unify
 
 if TYPE_CHECKING:
@@ -96,15 +96,50 @@ def _with_source(content: Term, sender: str) -> Term:
     return content
 
 
+class Answers:
+    """What a question sent to a list of receivers waits for: the answers still to come (the
+    ids of the questions) and those received, in order. Jason collects them in the list that
+    the asker's fourth argument gets once every receiver has answered (or at the timeout)."""
+
+    __slots__ = ("got", "ids")
+
+    def __init__(self, ids: tuple[str, ...], got: tuple[Term, ...] = ()) -> None:
+        self.ids = ids
+        self.got = got
+
+    def __eq__(self, other: object) -> bool:
+        return type(other) is Answers and self.ids == other.ids and self.got == other.got
+
+    def __hash__(self) -> int:
+        return hash((self.ids, self.got))
+
+
 def handle_message(step: Step, msg: Message) -> None:
     """ProcMsg for one message (see the table above)."""
     sender = "self" if msg.sender == step.config.name else msg.sender
     reply_to = msg.in_reply_to
     if reply_to is not None:
         for idx, w in enumerate(step.waiting):
-            if w.reason == "answer" and w.key == reply_to:
+            if w.reason != "answer":
+                continue
+            key = w.key
+            if key == reply_to:
                 step.waiting = step.waiting[:idx] + step.waiting[idx + 1 :]
                 _resume_asker(step, w.intention, msg, sender)
+                return
+            if type(key) is Answers and reply_to in key.ids:
+                rest = step.waiting[:idx] + step.waiting[idx + 1 :]
+                reply = _answer(step, w.intention, msg, sender)
+                left = tuple(k for k in key.ids if k != reply_to)
+                got = (*key.got, reply)
+                if left:
+                    step.waiting = (
+                        *rest,
+                        Waiting(w.intention, "answer", w.until, Answers(left, got)),
+                    )
+                else:
+                    step.waiting = rest
+                    _resume_asker(step, w.intention, msg, sender, ListTerm(got))
                 return
         if reply_to.startswith(SYNC_ASK):
             return  # the asker no longer waits (timeout): Jason ignores the reply
@@ -224,25 +259,44 @@ def _unnamed(t: Term, back: dict[str, Term]) -> Term:
     return substitute(t, left) if left else t
 
 
-def _resume_asker(step: Step, intention: object, msg: Message, sender: str) -> None:
-    from agentbox.semantics.rules import _advance, _continue
-    from agentbox.semantics.state import Intention
-
-    assert isinstance(intention, Intention)
+def _asking(intention: Intention) -> Struct | None:
+    """The ``.send(..., Answer)`` the intention waits at (None: it has no answer variable)."""
     im = intention.top
     f = im.body.formula if im.body is not None else None
     if not isinstance(f, Deed) or type(f.term) is not Struct or len(f.term.args) < 4:
-        _continue(step, intention, _advance(im))
-        return
-    question = resolve(f.term.args[1], im.subst, step.query)
+        return None
+    return f.term
+
+
+def _answer(step: Step, intention: Intention, msg: Message, sender: str) -> Term:
+    """The answer a reply gives the asker: ``false`` for an askOne nobody could answer, the
+    content with the answerer as its source otherwise."""
+    f = _asking(intention)
+    question = resolve(f.args[1], intention.top.subst, step.query) if f is not None else None
     content = msg.content
     if msg.ilf == "untell" and question == atom("askOne"):
-        content = atom("false")
-    elif type(content) is Struct:
-        content = _with_source(content, sender)
-    elif type(content) is ListTerm and question == atom("askAll"):
-        content = ListTerm(tuple(_with_source(t, sender) for t in content.items))
-    s = unify(f.term.args[3], content, im.subst, step.query)
+        return atom("false")
+    if type(content) is Struct:
+        return _with_source(content, sender)
+    if type(content) is ListTerm and question == atom("askAll"):
+        return ListTerm(tuple(_with_source(t, sender) for t in content.items))
+    return content
+
+
+def _resume_asker(
+    step: Step, intention: Intention, msg: Message, sender: str, answers: Term | None = None
+) -> None:
+    """The asker goes on with the answer (or, asked of several, the list of ``answers``) in
+    its ``.send``'s fourth argument."""
+    from agentbox.semantics.rules import _advance, _continue
+
+    im = intention.top
+    f = _asking(intention)
+    if f is None:
+        _continue(step, intention, _advance(im))
+        return
+    content = answers if answers is not None else _answer(step, intention, msg, sender)
+    s = unify(f.args[3], content, im.subst, step.query)
     if s is None:
         from agentbox.semantics.rules import generate_goal_deletion
 
@@ -251,7 +305,7 @@ def _resume_asker(step: Step, intention: object, msg: Message, sender: str) -> N
             intention,
             "ask_failed",
             "the answer does not unify with the fourth argument of .send",
-            f,
+            im.body.formula if im.body is not None else None,
         )
         return
     _continue(step, intention, _advance(im, s))

@@ -239,7 +239,10 @@ def _wake(step: Step) -> None:
             if reason == "answer":
                 f = i.top.body.formula if i.top.body is not None else None
                 if isinstance(f, Deed) and type(f.term) is Struct and len(f.term.args) >= 4:
-                    s = unify(f.term.args[3], atom("timeout"), s, q) or s
+                    # asked of several, the answers received so far (jason/stdlib/send.java)
+                    got = getattr(w.key, "got", None)
+                    late = ListTerm(got) if got is not None else atom("timeout")
+                    s = unify(f.term.args[3], late, s, q) or s
         if s is None:
             keep.append(w)
             continue

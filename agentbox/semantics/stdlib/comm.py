@@ -107,7 +107,12 @@ def send_action(call: Call) -> bool:
             )
         ids.append(send(step, r, ilf, content, in_reply_to, sync=synchronous))
     if synchronous and ids:
-        call.suspend("answer", until, ids[0])
+        if type(args[0]) is ListTerm:  # asked of several: the list of their answers
+            from agentbox.semantics.messages import Answers
+
+            call.suspend("answer", until, Answers(tuple(ids)))
+        else:
+            call.suspend("answer", until, ids[0])
     return True
 
 

@@ -6,8 +6,6 @@ from __future__ import annotations
 
 import io
 
-import pytest
-
 from agentbox.lang.ast import CodeTerm
 from agentbox.lang.printer import format_term
 from agentbox.runtime import Agent, Runner, RunOptions
@@ -294,10 +292,9 @@ def test_an_achieved_list_adopts_each_goal() -> None:
     assert sorted(s.out) == ["[b] 1", "[b] 2"]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="agentbox binds the first receiver's answer; Jason's applyProcMsg collects a list",
-)
+# Jason's TransitionSystem.applyProcMsg collects the answers of a question sent to a list of
+# receivers, and resumes the asker when every one has answered (send.java: at the timeout, with
+# those received so far).
 def test_a_question_to_several_receivers_gets_the_list_of_their_answers() -> None:
     s = System(
         ("a", "!g. +!g <- .send([b, c], askOne, v(X), A); .print(A)."),
@@ -305,6 +302,34 @@ def test_a_question_to_several_receivers_gets_the_list_of_their_answers() -> Non
         ("c", "v(2)."),
     )
     assert s.out == ["[a] [v(1)[source(b)],v(2)[source(c)]]"]
+
+
+def test_an_unanswerable_question_among_several_gives_false_in_the_list() -> None:
+    s = System(
+        ("a", "!g. +!g <- .send([b, c], askOne, v(X), A); .print(A)."),
+        ("b", "v(1)."),
+        ("c", "w(2)."),
+    )
+    assert s.out == ["[a] [v(1)[source(b)],false]"]
+
+
+def test_a_timeout_gives_the_answers_received_so_far() -> None:
+    from agentbox.lang.parser import parse_program, parse_term
+    from agentbox.semantics.cycle import run_cycle
+    from agentbox.semantics.program import load_agent
+
+    src = "!g.\n+!g <- .send([b, c], askOne, v(X), A, 100); .print(A).\n"
+    state = load_agent(parse_program(src, "a.asl"), "a")
+    out: list[str] = []
+    tr, state = run_cycle(state)  # adopt !g and ask b and c
+    ids = [m.msg_id for m in tr.sent]
+    assert [m.receiver for m in tr.sent] == ["b", "c"]
+    reply = Message("b", "a", "tell", parse_term("v(1)"), "mid9", ids[0])
+    tr, state = run_cycle(state, messages=[reply])  # b answers; c never does
+    for _ in range(5):
+        tr, state = run_cycle(state)  # the clock jumps to the timeout
+        out.extend(tr.outputs)
+    assert out == ["[v(1)[source(b)]]"]
 
 
 # ---- tellHow, untellHow, askHow ------------------------------------------------------------
