@@ -93,11 +93,13 @@ __all__ = [
 class Option:
     """An applicable plan with the substitution that makes its trigger and context hold."""
 
-    __slots__ = ("plan", "subst")
+    __slots__ = ("effects", "plan", "subst")
 
     def __init__(self, plan: CompiledPlan, subst: Subst) -> None:
         self.plan = plan
         self.subst = subst
+        # with every option wanted: what testing the contexts up to this one left in the step
+        self.effects: tuple[Any, ...] | None = None
 
     def __repr__(self) -> str:
         return f"Option({self.plan.name})"
@@ -465,8 +467,22 @@ def appl_pl(
                 return [opt]
             if out:
                 continue
+        if wanted == "all":
+            # a context may draw a random number or print: choosing this option is testing
+            # the contexts in order up to it, as Jason's FindOp stops at the plan it takes
+            opt.effects = _context_effects(step)
         out.append(opt)
     return out
+
+
+def _context_effects(step: Step) -> tuple[Any, ...]:
+    """What testing a context can change in the step (contexts may run internal actions)."""
+    return (step.rng, step.heap, step.outputs, step.failures, step.beliefs)
+
+
+def _restore_context_effects(step: Step, effects: tuple[Any, ...]) -> None:
+    step.rng, step.heap, step.outputs, step.failures, beliefs = effects
+    step.set_beliefs(beliefs)
 
 
 def _context_error(step: Step, plan: CompiledPlan, err: ReasoningError) -> None:
@@ -482,12 +498,16 @@ def sel_appl(step: Step, selection: Selection, options: list[Option]) -> list[St
     first). No option: the event's goal fails, or the event is discarded."""
     chosen = selection.select_option(step, options)
     if len(chosen) == 1:
+        if chosen[0].effects is not None:
+            _restore_context_effects(step, chosen[0].effects)
         step.option = chosen[0]
         step.fired |= SEL_APPL
         return [step]
     out = []
     for n, opt in enumerate(chosen):
         s = step if n == len(chosen) - 1 else step.clone()
+        if opt.effects is not None:
+            _restore_context_effects(s, opt.effects)
         s.option = opt
         s.fired |= SEL_APPL
         out.append(s)

@@ -8,7 +8,6 @@ deterministic selection, and the all-choices selection covers Jason's choice.
 
 from __future__ import annotations
 
-import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -336,14 +335,9 @@ def test_all_choices_include_jasons_successor(scenario: tuple[str, list, list[bo
 
 
 # Jason's default option selection (TransitionSystem.applyFindOp) tests the plans' contexts in
-# order and stops at the first applicable plan; AllChoices(options=True) tests every context
-# (appl_pl with wanted="all") on the one step it then clones, so a context that draws a random
-# number advances the generator in every successor, also in the one that takes the first plan.
-@pytest.mark.xfail(
-    strict=True,
-    reason="with options=True every context is evaluated before the choice: a .random in a "
-    "later plan's context changes rng in all successors, so Jason's successor is missing",
-)
+# order and stops at the first applicable plan; AllChoices(options=True) tests every context, and
+# each successor keeps only what testing the contexts up to its own plan did (a context that
+# draws a random number advances the generator only in the successors of the later plans).
 def test_all_option_choices_include_jasons_successor_when_a_context_draws_a_random_number() -> None:
     state = load("!g. +!g <- .print(a). +!g : .random(X) & X < 2 <- .print(b).")
     _, jason = run_cycle(state)
