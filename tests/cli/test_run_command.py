@@ -4,8 +4,7 @@ Every expected output is derived from Jason 3.3's reasoning cycle (TransitionSys
 cycle is sense (BUF, ProcMsg: one message), deliberate (SelEv: one event, then FindOp/RelPl,
 ApplPl, SelAppl, AddIM) and act (ProcAct, SelInt: the head of the intention queue, ExecInt: one
 formula, ClrInt); an intention that ran goes to the back of the queue (round robin). The
-comments name the rules that fix each order. Where agentbox is known to differ from Jason the
-test says what Jason does and is marked xfail with the reason.
+comments name the rules that fix each order.
 """
 
 from __future__ import annotations
