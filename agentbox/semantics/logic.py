@@ -21,10 +21,12 @@ from agentbox.lang.ast import (
     NIL,
     And,
     BinOp,
+    CodeTerm,
     ListTerm,
     Not,
     Number,
     Or,
+    Plan,
     RelExpr,
     RelOp,
     Rule,
@@ -324,10 +326,48 @@ def compare(op: RelOp, left: Term, right: Term) -> bool:
 DEFAULT_NS = atom("default")
 
 
+def _plan_as_list(p: Plan) -> ListTerm:
+    """``{ @l +!g : c <- b } =.. [l, {+!g}, c, {b}]`` (Jason's ``Plan.getAsListOfTerms``): no
+    context is ``true``, no label a fresh variable."""
+    label: Term = Struct(p.label, (), p.annots) if isinstance(p.label, str) else Var("_")
+    if isinstance(p.label, Var):
+        label = p.label
+    context = p.context if p.context is not None else atom("true")
+    return ListTerm((label, CodeTerm(p.trigger), context, CodeTerm(p.body)))
+
+
+def _plan_from_list(items: tuple[Term, ...]) -> Plan | None:
+    """The plan ``[Label, {Trigger}, Context, {Body}]`` describes (None: it describes none)."""
+    label, trigger, context, body = items
+    trig = trigger.as_trigger() if type(trigger) is CodeTerm else None
+    if trig is None or type(body) is not CodeTerm or type(body.code) is not tuple:
+        return None
+    name = label.functor if type(label) is Struct and not label.args else None
+    annots = label.annots if type(label) is Struct else ()
+    return Plan(trig, None if context == atom("true") else context, body.code, name, annots)
+
+
 def _univ(left: Term, right: Term, s: Subst, q: Query) -> Iterator[Subst]:
     """``p(a)[x] =.. [default, p, [a], [x]]``: a literal and its namespace, functor, arguments
     and annotations, as Jason 3's ``Literal.getAsListOfTerms``; a list without the namespace
     (``[p, [a], [x]]``, Jason 2's form) also builds a literal, in the default namespace."""
+    if type(left) is CodeTerm and isinstance(left.code, Plan):
+        s1 = unify(_plan_as_list(left.code), right, s, q)
+        if s1 is not None:
+            yield s1
+        return
+    if (
+        type(right) is ListTerm
+        and len(right.items) == 4
+        and right.tail is None
+        and type(resolve(right.items[1], s, q)) is CodeTerm
+    ):
+        plan = _plan_from_list(tuple(resolve(t, s, q) for t in right.items))
+        if plan is not None:
+            s1 = unify(left, CodeTerm(plan), s, q)
+            if s1 is not None:
+                yield s1
+            return
     if type(left) is Struct:
         lit: Struct = left
         functor = Struct(lit.functor, negated=True) if lit.negated else atom(lit.functor)

@@ -24,6 +24,8 @@ from agentbox.lang.ast import (
     ArithOp,
     BinOp,
     CodeTerm,
+    Deed,
+    DeedKind,
     ListTerm,
     Not,
     Number,
@@ -326,14 +328,50 @@ def _unify(a: Term, b: Term, s: Subst, ev: Evaluator | None) -> bool:
 
 def _unify_code(a: CodeTerm, b: CodeTerm, s: Subst, ev: Evaluator | None) -> bool:
     """Plan terms unify as Jason's do: same shape, and the terms inside unify in order
-    (``{ +!G }`` with ``{ +!g(1)[source(self)] }`` binds G)."""
+    (``{ +!G }`` with ``{ +!g(1)[source(self)] }`` binds G). In a body, a formula that is a
+    variable stands for any one formula, and as the last formula for all the rest (``{ H; R }``
+    with ``{ a; b; c }``: ``H = { a }``, ``R = { b; c }``), as Jason's plan bodies unify."""
     from agentbox.semantics.code import skeleton
 
+    if type(a.code) is tuple and type(b.code) is tuple:
+        body_a: tuple[Any, ...] = a.code
+        body_b: tuple[Any, ...] = b.code
+        if _has_body_var(body_a) or _has_body_var(body_b):
+            return _unify_bodies(body_a, body_b, s, ev)
     shape_a, terms_a = skeleton(a)
     shape_b, terms_b = skeleton(b)
     if shape_a != shape_b:
         return False
     return all(_unify(x, y, s, ev) for x, y in zip(terms_a, terms_b, strict=True))
+
+
+def _body_var(f: Any) -> Var | None:
+    """The variable a body formula is, when it is just one (``H`` in ``{ H; R }``)."""
+    if type(f) is Deed and f.kind is DeedKind.ACTION and type(f.term) is Var:
+        return f.term
+    return None
+
+
+def _has_body_var(body: tuple[Any, ...]) -> bool:
+    return any(_body_var(f) is not None for f in body)
+
+
+def _unify_bodies(a: tuple[Any, ...], b: tuple[Any, ...], s: Subst, ev: Evaluator | None) -> bool:
+    """Formula by formula; a variable formula takes one formula, or, as the last, the rest."""
+    for n in range(max(len(a), len(b))):
+        fa = a[n] if n < len(a) else None
+        fb = b[n] if n < len(b) else None
+        va = _body_var(fa) if fa is not None else None
+        vb = _body_var(fb) if fb is not None else None
+        if va is not None and n == len(a) - 1:
+            return _unify(va, CodeTerm(b[n:]), s, ev)
+        if vb is not None and n == len(b) - 1:
+            return _unify(CodeTerm(a[n:]), vb, s, ev)
+        if fa is None or fb is None:
+            return False
+        if not _unify(CodeTerm((fa,)), CodeTerm((fb,)), s, ev):
+            return False
+    return True
 
 
 def _unify_ns(x: Term | None, y: Term | None, s: Subst, ev: Evaluator | None) -> bool:

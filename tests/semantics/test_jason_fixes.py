@@ -337,3 +337,37 @@ def test_body_terms_unify_formula_by_formula() -> None:
     assert prints("{ .print(a); !g(X) } = { .print(A); !g(2) }; .print(A, X)") == ["a2"]
     assert not holds("{ .print(a); !g(1) } = { .print(a) }")
     assert not holds("{ .print(a) } = { !print(a) }")
+
+
+# ---- meta-programming: plan terms as lists, bodies by head and tail (Jason's Plan and
+# ---- PlanBodyImpl getAsListOfTerms / unification; demos/meta-programming) ----------------
+
+
+def test_a_plan_term_is_label_trigger_context_and_body() -> None:
+    assert prints(
+        "{ @lb +!h(X) : b(X) <- .print(X) } =.. [L, T, C, B]; .print(L, ' ', T, ' ', C, ' ', B)".replace(
+            "'", '"'
+        )
+    ) == ["lb { +!h(X) } b(X) { .print(X) }"]
+
+
+def test_a_plan_is_built_from_its_four_parts() -> None:
+    out = prints("P =.. [lb, {+!h(X)}, (X > 1), {.print(X)}]; .add_plan(P); !h(2); .print(P)")
+    assert out == ["2", "{ @lb +!h(X) : X > 1 <- .print(X) }"]
+
+
+def test_a_body_unifies_by_head_and_tail() -> None:
+    assert prints('{ H; R } = { a; b; c }; .print(H, " ", R)') == ["{ a } { b; c }"]
+    assert prints("{ .print(A); T } = { .print(1) }; .print(A, T)") == ["1{}"]
+    assert not holds("{ H; R } = {}")
+
+
+def test_a_plan_runs_formula_by_formula_from_its_body_term() -> None:
+    program = (
+        "b(10).\n"
+        "@test +!g1 : b(10) <- ?b(X); .print(X).\n"
+        "+!show({}) <- .print(done).\n"
+        "+!show({H; R}) <- H; !show(R).\n"
+    )
+    out = prints(".relevant_plans({+!g1}, [P|_]); P =.. [L, T, C, B]; if (C) { !show(B) }", program)
+    assert out == ["10", "done"]
