@@ -60,21 +60,13 @@ def _joins(i: Intention) -> list[tuple[int, Join]]:
     return out
 
 
-def _live(step: Step) -> list[Intention]:
-    out = list(step.running)
-    out.extend(e.intention for e in step.events if e.intention is not None)
-    out.extend(p.intention for p in step.pending)
-    out.extend(w.intention for w in step.waiting)
-    return out
-
-
 def _holds(i: Intention, fid: int) -> bool:
     return any(j.fid == fid for _, j in _joins(i))
 
 
 def exec_fork(step: Step, i: Intention, im: IM, f: Fork) -> None:
     """The fork: one copy of ``i`` per branch, each running its branch then the join."""
-    used = {j.fid for x in (*_live(step), i) for _, j in _joins(x)}
+    used = {j.fid for x in (*step.live_intentions(), i) for _, j in _joins(x)}
     fid = 0
     while fid in used:
         fid += 1
@@ -92,7 +84,7 @@ def exec_fork(step: Step, i: Intention, im: IM, f: Fork) -> None:
 
 def exec_join(step: Step, i: Intention, im: IM, j: Join) -> bool:
     """A branch at its join: True when it goes on past it (the caller requeues it)."""
-    others = [x for x in _live(step) if x.iid != i.iid and _holds(x, j.fid)]
+    others = [x for x in step.live_intentions() if x.iid != i.iid and _holds(x, j.fid)]
     if j.every and others:
         return False  # finished; the last branch of the fork goes on
     if not j.every:

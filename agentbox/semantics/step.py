@@ -284,12 +284,18 @@ class Step:
 
     # ---- identifiers -----------------------------------------------------------------------
 
+    def live_intentions(self) -> list[Intention]:
+        """Every intention in the queue, in an event, waiting for an action or set aside (not
+        the one being run)."""
+        out = list(self.running)
+        out.extend(e.intention for e in self.events if e.intention is not None)
+        out.extend(p.intention for p in self.pending)
+        out.extend(w.intention for w in self.waiting)
+        return out
+
     def free_intention_id(self) -> int:
         """The smallest number no live intention uses (so identifiers stay canonical)."""
-        used = {i.iid for i in self.running}
-        used.update(e.intention.iid for e in self.events if e.intention is not None)
-        used.update(p.intention.iid for p in self.pending)
-        used.update(w.intention.iid for w in self.waiting)
+        used = {i.iid for i in self.live_intentions()}
         if self.selected is not None:
             used.add(self.selected.iid)
         n = 0
