@@ -295,7 +295,11 @@ class Step:
 
     def free_intention_id(self) -> int:
         """The smallest number no live intention uses (so identifiers stay canonical)."""
-        used = {i.iid for i in self.live_intentions()}
+        # the sets directly, not through live_intentions(): this runs for every new intention
+        used = {i.iid for i in self.running}
+        used.update(e.intention.iid for e in self.events if e.intention is not None)
+        used.update(p.intention.iid for p in self.pending)
+        used.update(w.intention.iid for w in self.waiting)
         if self.selected is not None:
             used.add(self.selected.iid)
         n = 0
