@@ -117,6 +117,8 @@ class Builder(Transformer[Tok, Any]):
         self.lines: list[str] = []
         # ``not`` read as a prefix (not parenthesised): its scope is settled by ``_Climber``.
         self.prefix_nots: set[int] = set()
+        # in a module (``include(F, ns)``), ``default::p`` is kept apart from ``p``
+        self.keep_default_ns = False
 
     # ---- helpers ---------------------------------------------------------------------------
 
@@ -366,7 +368,7 @@ class Builder(Transformer[Tok, Any]):
             self.fail(f"the internal action '{functor}' cannot have annotations", loc)
         if internal and neg is not None:
             self.fail(f"the internal action '{functor}' cannot be negated", loc)
-        if ns is _DEFAULT_NS:
+        if ns is _DEFAULT_NS and not self.keep_default_ns:
             ns = None
         return Struct(
             functor,
@@ -379,7 +381,7 @@ class Builder(Transformer[Tok, Any]):
 
     def var_term(self, c: list[Any]) -> Var:
         ns, neg, tok, annots = c
-        if ns is _DEFAULT_NS:
+        if ns is _DEFAULT_NS and not self.keep_default_ns:
             ns = None
         return Var(
             tok.value,
@@ -597,7 +599,8 @@ _ARITH_OPS = {
 
 _EXPR_KINDS = frozenset({DeedKind.ACTION, DeedKind.INTERNAL_ACTION, DeedKind.CONSTRAINT})
 
-# The default namespace, written ``default::p``; stored as ``ns=None``.
+# The default namespace, written ``default::p``; stored as ``ns=None`` (in a module being read,
+# kept until agentbox.lang.namespaces has put the module's literals in its namespace).
 _DEFAULT_NS = Struct("default")
 
 

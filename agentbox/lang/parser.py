@@ -17,10 +17,11 @@ from lark import Lark
 from lark.parse_tree_builder import ExpandSingleChild
 from lark.parsers.lalr_analysis import Shift
 
-from agentbox.lang.ast import Body, Directive, Item, Plan, Program, String, Term
+from agentbox.lang.ast import Body, Directive, Item, Plan, Program, String, Struct, Term
 from agentbox.lang.builder import Builder
 from agentbox.lang.errors import AgentSpeakSyntaxError
 from agentbox.lang.lexer import KEYWORDS, MAX_NESTING, LarkLexer, LexError, Tok, tokenize
+from agentbox.lang.namespaces import in_namespace
 
 __all__ = [
     "MAX_NESTING",
@@ -314,7 +315,7 @@ def _found(tok: Tok) -> str:
     return f"'{text}'"
 
 
-def _parse(text: str, start: str, file: str) -> Any:
+def _parse(text: str, start: str, file: str, module: bool = False) -> Any:
     lines = text.splitlines()
 
     def error(message: str, line: int, column: int) -> AgentSpeakSyntaxError:
@@ -326,14 +327,19 @@ def _parse(text: str, start: str, file: str) -> Any:
     gc_was_enabled = gc.isenabled()
     gc.disable()
     try:
-        return _parse_tokens(text, lines, start, file, error)
+        return _parse_tokens(text, lines, start, file, error, module)
     finally:
         if gc_was_enabled:
             gc.enable()
 
 
 def _parse_tokens(
-    text: str, lines: list[str], start: str, file: str, error: Callable[[str, int, int], Exception]
+    text: str,
+    lines: list[str],
+    start: str,
+    file: str,
+    error: Callable[[str, int, int], Exception],
+    module: bool,
 ) -> Any:
     try:
         tokens = tokenize(text)
@@ -347,6 +353,7 @@ def _parse_tokens(
         _builder.file = file
         _builder.lines = lines
         _builder.prefix_nots.clear()
+        _builder.keep_default_ns = module
         try:
             return _drive(tables, tokens, start, end)
         except _Unexpected as e:
@@ -450,14 +457,24 @@ def _include(
         text = resolved.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as e:
         raise fail(f"cannot read the included file '{name}': {e}") from None
-    program = _program(text, str(target), include_path, (*stack, resolved))
+    module = len(d.args) > 1  # { include("m.asl", ns) }: a module, in the namespace ns
+    program = _program(text, str(target), include_path, (*stack, resolved), module)
+    if module:
+        ns = d.args[1]
+        if not (isinstance(ns, Struct) and not ns.args and not ns.annots):
+            raise fail('the namespace of an include must be an atom, e.g. { include("m.asl", m) }')
+        program = in_namespace(program, ns)
     return Directive(d.name, d.args, d.annots, d.items, program, d.loc)
 
 
 def _program(
-    text: str, filename: str, include_path: Sequence[Path], stack: tuple[Path, ...]
+    text: str,
+    filename: str,
+    include_path: Sequence[Path],
+    stack: tuple[Path, ...],
+    module: bool = False,
 ) -> Program:
-    items: tuple[Item, ...] = _parse(text, "start", filename)
+    items: tuple[Item, ...] = _parse(text, "start", filename, module)
     items = _resolve_includes(items, filename, text.splitlines(), include_path, stack)
     return Program(items, filename)
 

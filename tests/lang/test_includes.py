@@ -68,3 +68,52 @@ def test_includes_inside_blocks(tmp_path: Path) -> None:
 def test_unresolved_when_asked(tmp_path: Path) -> None:
     p = parse_program('{ include("nowhere.asl") }', resolve_includes=False)
     assert p.items[0].included is None  # type: ignore[union-attr]
+
+
+# ---- modules: { include("m.asl", ns) } (Jason's namespaces) ------------------------------
+
+
+MODULE = """
+count(0).
+done :- count(N) & N > 0.
++!hi <- .print(hi); !inc; ?count(N); .print(N); !default::top; .send(bob, tell, ::ready).
++!inc : count(N) & not done <- -+count(N+1).
+"""
+
+
+def test_a_module_puts_its_beliefs_rules_and_plans_in_its_namespace(tmp_path: Path) -> None:
+    write(tmp_path / "mod.asl", MODULE)
+    main = write(tmp_path / "main.asl", '{ include("mod.asl", m) }\n+!top <- .print(top).\n')
+    (d,) = [i for i in parse_file(main).items if type(i).__name__ == "Directive"]
+    module = d.included  # type: ignore[union-attr]
+    assert module is not None
+    from agentbox.lang.printer import print_program
+
+    text = print_program(module)
+    assert "m::count(0)." in text
+    assert "m::done" in text
+    assert "+!m::hi" in text and "!m::inc" in text and "?m::count(N)" in text
+    assert "-+m::count(N + 1)" in text
+    # the default namespace stays the default one; ::p (this module) is m; actions are not
+    # put in a namespace, internal actions neither
+    assert "!top" in text and "!m::top" not in text and "default::" not in text
+    assert ".send(bob,tell,m::ready)" in text
+    assert ".print(hi)" in text
+
+
+def test_a_module_runs_in_its_namespace(tmp_path: Path) -> None:
+    from tests.semantics.harness import run
+
+    write(tmp_path / "mod.asl", MODULE)
+    src = '{ include("mod.asl", m) }\n!m::hi.\n+!top <- .print(top).\n'
+    main = write(tmp_path / "main.asl", src)
+    r = run(main.read_text(), filename=str(main))
+    assert r.outputs == ["hi", "1", "top"]
+    assert r.believes("m::count(1)[source(self)]")
+
+
+def test_the_namespace_of_an_include_must_be_an_atom(tmp_path: Path) -> None:
+    write(tmp_path / "mod.asl", "p.")
+    main = write(tmp_path / "main.asl", '{ include("mod.asl", "m") }')
+    with pytest.raises(AgentSpeakSyntaxError, match="namespace of an include"):
+        parse_file(main)

@@ -51,10 +51,11 @@ def run(
     act: Callable[[Struct], bool] | None = None,
     percepts: Callable[[int], list[Struct] | None] | None = None,
     name: str = "ag",
+    filename: str = "test.asl",
 ) -> Run:
     """Run ``src`` until the agent is idle (or ``max_cycles``). Actions get the result of
     ``act`` (default: success) at the next cycle; ``percepts(n)`` gives cycle n's percepts."""
-    state = load_agent(parse_program(src, "test.asl"), name)
+    state = load_agent(parse_program(src, filename), name)
     sel = selection or JasonSelection()
     r = Run()
     r.states.append(state)
