@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 from pathlib import Path
+from typing import Any
 
 from agentbox.lang.ast import Plan, Rule, Struct, Trigger, TriggerOp, TriggerType
 from agentbox.lang.parser import parse_file, parse_literal, parse_program
@@ -121,6 +122,10 @@ class Agent:
         step = self._step
         step.config = step.config.with_agents(names)
 
+    def use_directory(self, directory: Any) -> None:
+        """The directory facilitator the agent's ``.df_*`` actions use (the runner's)."""
+        self._step.services = directory
+
     def pending_action_id(self, action: Struct) -> int:
         """The identifier of a pending action emitted by the last step (to report its result)."""
         for p in reversed(self._step.pending):
@@ -155,7 +160,9 @@ class Agent:
 
     @state.setter
     def state(self, state: AgentState) -> None:
+        services = self._step.services
         self._step = Step.start(state)
+        self._step.services = services
 
     # ---- reading ---------------------------------------------------------------------------
 

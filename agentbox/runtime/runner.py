@@ -36,6 +36,7 @@ from typing import Any, TextIO
 from agentbox.lang.ast import Struct, Term
 from agentbox.lang.printer import format_term, print_trigger
 from agentbox.runtime.agent import Agent
+from agentbox.runtime.directory import Directory
 from agentbox.runtime.environment import Environment, EnvironmentError, NoEnvironment
 from agentbox.semantics.state import Message
 from agentbox.semantics.step import Step, Transition
@@ -94,8 +95,10 @@ class Runner:
         self.by_name = {a.name: a for a in self.agents}
         # the agents know each other: a .send to any other name fails (receiver_not_found)
         names = frozenset(self.by_name)  # one set, shared
+        self.directory = Directory()
         for a in self.agents:
             a.set_agents(names)
+            a.use_directory(self.directory)
         # messages delivered, to be read at the receiver's next cycle; sent this round
         self.inbox: dict[str, list[Message]] = defaultdict(list)
         self._outbox: dict[str, list[Message]] = defaultdict(list)
@@ -170,6 +173,10 @@ class Runner:
         if step.sent:
             for m in step.sent:
                 self._deliver(agent, m)
+        if self.directory.outbox:  # the directory's news for its subscribers
+            for m in self.directory.take():
+                if m.receiver in self.by_name:
+                    self._outbox[m.receiver].append(m)
         if options.verbose or self.observers or tracing:
             self._report(agent, step.transition(), list(feedback), before)
         self._steps += 1

@@ -184,6 +184,7 @@ class Step:
         "running",
         "selected",
         "sent",
+        "services",
         "stopped",
         "waiting",
     )
@@ -202,6 +203,7 @@ class Step:
     msg_seq: int  # the number of the last message it sent
     stopped: bool  # it ran .stopMAS
     heap: PMap[int, Any]  # the objects of .set, .queue and .map
+    services: Any  # the run's directory facilitator, if it has one (not part of the state)
     # the record of the cycle: what was selected and run
     event: Event | None
     option: Option | None
@@ -245,6 +247,7 @@ class Step:
         s.option = None
         s.intention = None
         s.selected = None
+        s.services = None
         s.formula = None
         s.actions = s.added = s.removed = s.sent = s.outputs = s.failures = ()
         return s

@@ -6,6 +6,7 @@ Importing this package registers everything in :mod:`agentbox.semantics.stdlib.r
 from agentbox.semantics.stdlib import arith as _arith  # noqa: F401
 from agentbox.semantics.stdlib import collections as _collections  # noqa: F401
 from agentbox.semantics.stdlib import comm as _comm  # noqa: F401
+from agentbox.semantics.stdlib import directory as _directory  # noqa: F401
 from agentbox.semantics.stdlib import intentions as _intentions  # noqa: F401
 from agentbox.semantics.stdlib import io as _io  # noqa: F401
 from agentbox.semantics.stdlib import lists as _lists  # noqa: F401
