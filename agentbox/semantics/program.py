@@ -9,9 +9,9 @@ and so they do here.)
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from agentbox.lang.ast import (
     Directive,
@@ -35,6 +35,9 @@ from agentbox.semantics.code import code_terms
 from agentbox.semantics.compile import compile_context, compile_match
 from agentbox.semantics.state import AgentState, Cont, Event
 from agentbox.semantics.terms import free_vars, resolve
+
+if TYPE_CHECKING:
+    from agentbox.semantics.logic import Query
 
 __all__ = ["AgentConfig", "CompiledPlan", "LoadError", "PlanLibrary", "compile_plan", "load_agent"]
 
@@ -326,14 +329,24 @@ def load_agent(
 
     q = Query(BeliefBase(), config.query_actions, functions)
     bb = BeliefBase()
-    events: list[Event] = []
-    # Jason's order: the initial beliefs (facts and rules, in source order) are added in
-    # reverse, each in front, so the base ends in source order and the events come reversed.
     clauses: list[Struct | Rule] = []
     for item in program.components():
         if isinstance(item, Struct | Rule):
             clauses.append(item)
     clauses.extend(extra_beliefs)
+    bb, events = add_clauses(bb, clauses, goals, q)
+    return AgentState(config, library, bb, tuple(events), rng=_seed(agent_name))
+
+
+def add_clauses(
+    bb: BeliefBase, clauses: Sequence[Struct | Rule], goals: Sequence[Struct], q: Query
+) -> tuple[BeliefBase, list[Event]]:
+    """``bb`` with a program's facts and rules, and the events they and its goals make.
+
+    Jason's order: the facts and rules (in source order) are added in reverse, each in
+    front, so the base ends in source order and their events come reversed; then a ``+!g``
+    per goal, in order."""
+    events: list[Event] = []
     for clause in reversed(clauses):
         if isinstance(clause, Rule):
             head = (
@@ -351,8 +364,7 @@ def load_agent(
         if not lit.ground:
             bb = bb.add_rule(Rule(lit, _TRUE, lit.loc), at_end=False)
             continue
-        lit = resolve(lit, {}, q)  # type: ignore[assignment]
-        bb, added = bb.add(lit)
+        bb, added = bb.add(resolve(lit, {}, q))  # type: ignore[arg-type]
         if added is not None:
             events.append(Event(Trigger(TriggerOp.ADD, TriggerType.BELIEF, added)))
     for goal in goals:
@@ -360,7 +372,7 @@ def load_agent(
 
         lit = event_literal(goal, {}, q)
         events.append(Event(Trigger(TriggerOp.ADD, TriggerType.ACHIEVE, lit)))
-    return AgentState(config, library, bb, tuple(events), rng=_seed(agent_name))
+    return bb, events
 
 
 def _seed(name: str) -> int:

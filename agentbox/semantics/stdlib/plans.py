@@ -10,9 +10,20 @@ away and removes the plan when it has no source left.
 
 from __future__ import annotations
 
-from agentbox.lang.ast import CodeTerm, ListTerm, Plan, String, Struct, Term, Trigger, atom
+from agentbox.lang.ast import (
+    CodeTerm,
+    Goal,
+    ListTerm,
+    Plan,
+    Rule,
+    String,
+    Struct,
+    Term,
+    Trigger,
+    atom,
+)
 from agentbox.lang.order import sorted_annots
-from agentbox.lang.printer import jason_text
+from agentbox.lang.printer import format_term, jason_text
 from agentbox.semantics.calls import Call
 from agentbox.semantics.errors import ReasoningError
 from agentbox.semantics.program import PlanLibrary
@@ -246,4 +257,44 @@ def list_plans(call: Call) -> bool:
         ):
             continue
         call.step.outputs += (format_term(CodeTerm(p.plan))[2:-2] + ".",)
+    return True
+
+
+@body_action(".include")
+def include(call: Call) -> bool:
+    """``.include(File)``, ``.include(File, NS)``: load the file's beliefs, rules, plans and
+    goals into the running agent (into the namespace NS, as the ``include`` directive does);
+    the file is looked up beside the plan's own file, then on the include path (Jason's
+    ``include.java``)."""
+    from agentbox.lang.errors import AgentSpeakSyntaxError
+    from agentbox.lang.parser import parse_program
+    from agentbox.semantics.program import add_clauses
+
+    args = call.args
+    check_arity(".include", args, 1, 2)
+    if type(args[0]) is not String:
+        raise wrong_argument(".include", "the first argument must be a file name, a string")
+    if len(args) > 1 and not (type(args[1]) is Struct and not args[1].args):
+        raise wrong_argument(".include", "the second argument must be a namespace, an atom")
+    text = "{ include(" + ",".join(format_term(a) for a in args) + ") }"
+    here = call.im.plan.source if call.im is not None and call.im.plan.source else "<agent>"
+    try:
+        program = parse_program(text, here)
+    except AgentSpeakSyntaxError as e:
+        raise ReasoningError("ia_failed", f".include: {e.message}") from None
+    step = call.step
+    clauses: list[Struct | Rule] = []
+    goals: list[Struct] = []
+    lib = step.plans
+    for item in program.components():
+        if isinstance(item, Struct | Rule):
+            clauses.append(item)
+        elif isinstance(item, Goal):
+            goals.append(item.literal)
+        elif isinstance(item, Plan):
+            lib = lib.add(item)
+    step.plans = lib
+    bb, events = add_clauses(step.beliefs, clauses, goals, step.query)
+    step.set_beliefs(bb)
+    step.events += tuple(events)
     return True

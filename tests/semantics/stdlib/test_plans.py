@@ -3,9 +3,11 @@ and ``.abolish``, against Jason's ``jason/stdlib`` classes and its ``PlanLibrary
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from agentbox.lang.ast import CodeTerm
 from agentbox.lang.printer import format_term
-from tests.semantics.harness import Run
+from tests.semantics.harness import Run, run
 from tests.semantics.stdlib.helpers import body, failure, prints
 
 
@@ -211,3 +213,27 @@ def test_a_trigger_text_that_does_not_parse_is_an_error_not_a_crash() -> None:
     assert failure('.list_plans("+!(")', LISTED)[0] == "wrong_arguments"
     assert failure('.relevant_plans("+!(", L)', LISTED)[0] == "wrong_arguments"
     assert failure('.remove_plan("@(")', LISTED)[0] == "ia_failed"
+
+
+# ---- .include (jason/stdlib/include.java) --------------------------------------------------
+
+
+def test_include_loads_a_file_into_the_running_agent_in_a_namespace(tmp_path: Path) -> None:
+    (tmp_path / "mod.asl").write_text("count(1).\n!hi.\n+!hi : count(N) <- .print(hi, N).\n")
+    src = '!g.\n+!g <- .include("mod.asl", m); ?m::count(C); .print(C).\n'
+    main = tmp_path / "main.asl"
+    main.write_text(src)
+    r = run(src, filename=str(main))
+    # the module's goal !m::hi runs as a new intention, after the plan that included it
+    assert sorted(r.outputs) == ["1", "hi1"]
+    assert r.believes("m::count(1)[source(self)]")
+
+
+def test_include_of_a_missing_or_broken_file_fails_the_plan(tmp_path: Path) -> None:
+    (tmp_path / "bad.asl").write_text("+!x <- .\n")
+    main = tmp_path / "main.asl"
+    for call in ('.include("nope.asl")', '.include("bad.asl")', ".include(5)"):
+        src = f"!g.\n+!g <- {call}.\n"
+        main.write_text(src)
+        r = run(src, filename=str(main))
+        assert r.failures and r.failures[0] in ("ia_failed", "wrong_arguments"), call
