@@ -30,6 +30,7 @@ from checker.trace import Step, Trace
 __all__ = ["LTLSyntaxError", "PropertyError", "check"]
 
 
+@gc_paused()
 def check(
     ts: TransitionSystem[Any],
     *,
@@ -56,40 +57,6 @@ def check(
     Any limit that stops the search makes the verdict `incomplete`. Raises `LTLSyntaxError`,
     `UnknownAtom` or `PropertyError` (a ValueError) for bad properties.
     """
-    with gc_paused():
-        return _check(
-            ts,
-            ltl=ltl,
-            invariant=invariant,
-            fairness=fairness,
-            search=search,
-            store=store,
-            max_states=max_states,
-            max_depth=max_depth,
-            time_limit=time_limit,
-            memory_limit_mb=memory_limit_mb,
-            deadlock=deadlock,
-            progress=progress,
-            progress_interval=progress_interval,
-        )
-
-
-def _check(
-    ts: TransitionSystem[Any],
-    *,
-    ltl: str | Formula | None = None,
-    invariant: str | Formula | None = None,
-    fairness: Sequence[Fairness] = (),
-    search: Search = "bfs",
-    store: StoreKind = "full",
-    max_states: int | None = None,
-    max_depth: int | None = None,
-    time_limit: float | None = None,
-    memory_limit_mb: float | None = None,
-    deadlock: bool = False,
-    progress: bool | ProgressCallback = True,
-    progress_interval: float = 2.0,
-) -> Result:
     if ltl is not None and invariant is not None:
         raise ValueError("give either ltl or invariant, not both")
     if search not in ("bfs", "dfs"):

@@ -194,22 +194,16 @@ class Agent:
 
     def add_belief(self, literal: str | Struct) -> None:
         """Believe ``literal`` (``source(self)`` unless it names a source); an event ``+b``."""
-        lit = _lit(literal) if isinstance(literal, str) else literal
-        if not has_source(lit):
-            lit = lit.with_annots((*lit.annots, SOURCE_SELF))
         step = self._step
-        bb, added = step.beliefs.add(lit)
+        bb, added = step.beliefs.add(_own(literal))
         step.set_beliefs(bb)
         if added is not None:
             step.events += (Event(Trigger(TriggerOp.ADD, TriggerType.BELIEF, added)),)
 
     def remove_belief(self, literal: str | Struct) -> None:
         """Stop believing ``literal`` (from ``source(self)`` unless it names a source)."""
-        lit = _lit(literal) if isinstance(literal, str) else literal
-        if not has_source(lit):
-            lit = lit.with_annots((*lit.annots, SOURCE_SELF))
         step = self._step
-        bb, removed = step.beliefs.remove(lit)
+        bb, removed = step.beliefs.remove(_own(literal))
         step.set_beliefs(bb)
         if removed is not None:
             step.events += (Event(Trigger(TriggerOp.DEL, TriggerType.BELIEF, removed)),)
@@ -230,6 +224,12 @@ class Agent:
 
     def __repr__(self) -> str:
         return f"Agent({self.name}, {self.cycles} cycles)"
+
+
+def _own(literal: str | Struct) -> Struct:
+    """The literal, with ``source(self)`` unless it names a source."""
+    lit = _lit(literal) if isinstance(literal, str) else literal
+    return lit if has_source(lit) else lit.with_annots((*lit.annots, SOURCE_SELF))
 
 
 def _lit(text: str) -> Struct:

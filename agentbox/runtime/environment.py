@@ -15,13 +15,12 @@ command line as ``module:Class`` or ``path/to/file.py:Class``.
 from __future__ import annotations
 
 import importlib
-import importlib.util
-import sys
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 from agentbox.lang.ast import Struct
+from agentbox.runtime.pyfile import PythonFileError, load_python_file
 
 __all__ = [
     "AcceptEnvironment",
@@ -109,16 +108,10 @@ def load_environment(spec: str | None, args: Sequence[Any] = ()) -> Environment:
         path = Path(where)
         if not path.is_file():
             raise EnvironmentError(f"environment file not found: {where}")
-        name = f"agentbox_env_{abs(hash(path.resolve()))}"
-        module_spec = importlib.util.spec_from_file_location(name, path)
-        if module_spec is None or module_spec.loader is None:
-            raise EnvironmentError(f"cannot load the environment file {where}")
-        module = importlib.util.module_from_spec(module_spec)
-        sys.modules[name] = module
         try:
-            module_spec.loader.exec_module(module)
-        except Exception as e:
-            raise EnvironmentError(f"error loading {where}: {type(e).__name__}: {e}") from None
+            module = load_python_file(path, f"agentbox_env_{abs(hash(path.resolve()))}")
+        except PythonFileError as e:
+            raise EnvironmentError(f"error loading {where}: {e}") from None
     else:
         try:
             module = importlib.import_module(where)

@@ -14,8 +14,6 @@ need to know nothing of grids, cars or mail):
 
 from __future__ import annotations
 
-import importlib.util
-import sys
 from pathlib import Path
 from types import ModuleType
 from typing import Any, TextIO
@@ -25,6 +23,7 @@ from agentbox.lang.ast import Struct
 from agentbox.lang.printer import format_term, print_trigger
 from agentbox.runtime.agent import Agent
 from agentbox.runtime.environment import Environment
+from agentbox.runtime.pyfile import PythonFileError, load_python_file
 from agentbox.runtime.runner import Runner, RunOptions
 from agentbox.semantics.selection import Selection, category_of
 from agentbox.semantics.step import Transition
@@ -97,16 +96,10 @@ def load_model(folder: str | Path) -> Model:
     if not source.is_file():
         raise ModelError(f"{folder}: not a model folder (it has no model.py)")
     module_name = f"agentbox_model_{folder.resolve().name.replace('-', '_')}"
-    spec = importlib.util.spec_from_file_location(module_name, source)
-    if spec is None or spec.loader is None:
-        raise ModelError(f"{source}: cannot be loaded")
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[module_name] = module
     try:
-        spec.loader.exec_module(module)
-    except Exception as e:
-        del sys.modules[module_name]
-        raise ModelError(f"{source}: {type(e).__name__}: {e}") from None
+        module = load_python_file(source, module_name)
+    except PythonFileError as e:
+        raise ModelError(f"{source}: {e}") from None
     for needed in ("load_scenario", "scenarios", "beliefs", "goals", "environment"):
         if not hasattr(module, needed):
             raise ModelError(f"{source}: a model must define {needed}()")

@@ -283,16 +283,8 @@ class AgentSystem:
             if results is None:
                 steps = self._reason(state, percepts)
                 results = memo[key] = [self._result(state, percepts, step) for step in steps]
-            for agent, actions, aids, last, intention in results:
-                w = world
-                feedback = []
-                for action, aid in zip(actions, aids, strict=True):
-                    w, ok = model.execute(w, name, action)
-                    feedback.append((aid, ok, "" if ok else FAILED_ACTION))
-                label = f"env:{outcome}"
-                if self.intentions_any and intention is not None:
-                    label += f" run:{intention}"
-                out.append((label, State(agent, w, tuple(feedback), last)))
+            for result in results:
+                out.append(self._act(outcome, world, result))
         return out
 
     def expand(self, state: State) -> Iterator[Successor]:
@@ -303,18 +295,27 @@ class AgentSystem:
         for outcome, world in model.outcomes(state.world):
             percepts = model.percepts(world, name)
             for step in self._reason(state, percepts):
-                agent, actions, aids, last, intention = self._result(state, percepts, step)
-                w = world
-                feedback = []
-                for action, aid in zip(actions, aids, strict=True):
-                    w, ok = model.execute(w, name, action)
-                    feedback.append((aid, ok, "" if ok else FAILED_ACTION))
-                label = f"env:{outcome}"
-                if self.intentions_any and intention is not None:
-                    label += f" run:{intention}"
-                yield Successor(
-                    label, outcome, percepts, step, State(agent, w, tuple(feedback), last)
-                )
+                label, after = self._act(outcome, world, self._result(state, percepts, step))
+                yield Successor(label, outcome, percepts, step, after)
+
+    def _act(
+        self,
+        outcome: str,
+        world: Any,
+        result: tuple[AgentState, tuple[Struct, ...], tuple[int, ...], LastStep, int | None],
+    ) -> tuple[str, State]:
+        """The transition a reasoning step's result makes in ``world``: the model executes its
+        actions (their results are the next cycle's feedback), labelled by the outcome."""
+        agent, actions, aids, last, intention = result
+        w = world
+        feedback = []
+        for action, aid in zip(actions, aids, strict=True):
+            w, ok = self.model.execute(w, self.name, action)
+            feedback.append((aid, ok, "" if ok else FAILED_ACTION))
+        label = f"env:{outcome}"
+        if self.intentions_any and intention is not None:
+            label += f" run:{intention}"
+        return label, State(agent, w, tuple(feedback), last)
 
     def _reason(self, state: State, percepts: Sequence[Struct]) -> list[Step]:
         if self.audit is not None:
