@@ -16,6 +16,7 @@ import click
 
 from agentbox.errors import BadInput
 from agentbox.lang.errors import AgentSpeakSyntaxError
+from agentbox.semantics.selection import SELECTIONS, selections_help
 
 EXIT_OK = 0
 EXIT_PROBLEM = 1
@@ -78,8 +79,8 @@ def parse(file: str, as_json: bool, include_path: tuple[str, ...]) -> None:
 @click.option("--seed", type=int, help="Seed for the environment's random choices.")
 @click.option(
     "--selection",
-    type=click.Choice(["jason", "priority", "authors"]),
-    help="Selection functions: jason (Jason's defaults), priority (Agent in a Box, by trigger), authors (Agent in a Box as the authors' code matches categories, by functor only). Default: priority when the program has behaviour category beliefs, else jason.",
+    type=click.Choice(list(SELECTIONS)),
+    help=f"Selection functions: {selections_help()}. Default: priority when the program has behaviour category beliefs, else jason.",
 )
 @click.option(
     "--realtime",
@@ -195,7 +196,7 @@ def run(
 )
 @click.option(
     "--selection",
-    type=click.Choice(["jason", "priority", "authors"]),
+    type=click.Choice(list(SELECTIONS)),
     help="The selection under test (default: the agent's, as for run).",
 )
 @click.option(

@@ -17,6 +17,7 @@ fresh variable, which the unifier implements by never binding them (see
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterator
 from enum import StrEnum
 from typing import Final, TypeAlias
@@ -34,6 +35,7 @@ __all__ = [
     "DeedKind",
     "Directive",
     "Expr",
+    "ExprNode",
     "For",
     "Fork",
     "Formula",
@@ -108,14 +110,23 @@ class Term:
     loc: Loc | None
 
 
+# Every integer up to 2**53 is exactly a Java double; a larger one is not.
+_EXACT_INT: Final = 1 << 53
+
+
 class Number(Term):
-    """A number. Integers stay ``int``; ``1 == 1.0`` as in Jason, whose numbers are doubles."""
+    """A number, which in Jason is a Java ``double``. An integral value up to 2**53 may be a
+    Python ``int`` (the same value: lists index with it, it prints without a point); a larger
+    ``int`` becomes the ``float`` a double would round it to (``2**70`` is
+    ``1.1805916207174113E21``), so arithmetic gives Jason's results. ``1 == 1.0``."""
 
     __slots__ = ("loc", "value")
     ground = True
     inert = True
 
     def __init__(self, value: int | float, loc: Loc | None = None) -> None:
+        if type(value) is int and not -_EXACT_INT <= value <= _EXACT_INT:
+            value = _as_double(value)
         self.value: Final = value
         self.loc = loc
 
@@ -127,6 +138,14 @@ class Number(Term):
 
     def __repr__(self) -> str:
         return f"Number({self.value!r})"
+
+
+def _as_double(value: int) -> float:
+    """The Java ``double`` nearest a (large) integer: infinite beyond the double range."""
+    try:
+        return float(value)
+    except OverflowError:
+        return math.inf if value > 0 else -math.inf
 
 
 class String(Term):
@@ -392,7 +411,7 @@ class RelOp(StrEnum):
     UNIV = "=.."
 
 
-class _Node(Term):
+class ExprNode(Term):
     """Shared equality and hashing for expression nodes: their fields other than ``loc``."""
 
     __slots__ = ("_hash", "ground", "loc")
@@ -417,7 +436,7 @@ class _Node(Term):
         return f"{type(self).__name__}({inner})"
 
 
-class BinOp(_Node):
+class BinOp(ExprNode):
     """An arithmetic expression ``left op right``."""
 
     __slots__ = ("left", "op", "right")
@@ -432,7 +451,7 @@ class BinOp(_Node):
         self._hash: int | None = None
 
 
-class UnaryMinus(_Node):
+class UnaryMinus(ExprNode):
     """Arithmetic negation ``-operand``."""
 
     __slots__ = ("operand",)
@@ -445,7 +464,7 @@ class UnaryMinus(_Node):
         self._hash: int | None = None
 
 
-class RelExpr(_Node):
+class RelExpr(ExprNode):
     """A relational expression ``left op right`` (comparison, unification or ``=..``)."""
 
     __slots__ = ("left", "op", "right")
@@ -460,7 +479,7 @@ class RelExpr(_Node):
         self._hash: int | None = None
 
 
-class And(_Node):
+class And(ExprNode):
     """Conjunction ``left & right``."""
 
     __slots__ = ("left", "right")
@@ -474,7 +493,7 @@ class And(_Node):
         self._hash: int | None = None
 
 
-class Or(_Node):
+class Or(ExprNode):
     """Disjunction ``left | right``."""
 
     __slots__ = ("left", "right")
@@ -488,7 +507,7 @@ class Or(_Node):
         self._hash: int | None = None
 
 
-class Not(_Node):
+class Not(ExprNode):
     """Negation as failure ``not operand``."""
 
     __slots__ = ("operand",)

@@ -49,50 +49,20 @@ from agentbox.lang.ast import (
 from agentbox.lang.errors import AgentSpeakSyntaxError
 from agentbox.lang.lexer import Tok
 from agentbox.lang.order import sorted_annots
+from agentbox.lang.tails import join_annots
 
 __all__ = ["Builder", "unescape"]
-
-_ESCAPES = {
-    "n": "\n",
-    "t": "\t",
-    "r": "\r",
-    "b": "\b",
-    "f": "\f",
-    "\\": "\\",
-    "'": "'",
-    '"': '"',
-}
 
 _THIS_NS = atom("this_ns")
 
 
 def unescape(raw: str) -> str:
-    """The value of a string literal's text between the quotes (Java-style escapes)."""
+    """The value of a string literal's text between the quotes, as Jason's parser makes it:
+    only ``\\n`` (a newline) and ``\\"`` (a quote) are replaced; any other backslash stays
+    (``"a \\\\ b"`` is ``a \\\\ b``, ``"tab\\there"`` is ``tab\\there``)."""
     if "\\" not in raw:
         return raw
-    out: list[str] = []
-    i, n = 0, len(raw)
-    while i < n:
-        c = raw[i]
-        if c != "\\" or i + 1 == n:
-            out.append(c)
-            i += 1
-            continue
-        e = raw[i + 1]
-        if e in _ESCAPES:
-            out.append(_ESCAPES[e])
-            i += 2
-        elif e in "01234567":
-            j = i + 1
-            limit = i + (4 if e in "0123" else 3)
-            while j < n and j < limit and raw[j] in "01234567":
-                j += 1
-            out.append(chr(int(raw[i + 1 : j], 8)))
-            i = j
-        else:  # unknown escape: keep it as written
-            out.append(c)
-            i += 1
-    return "".join(out)
+    return raw.replace("\\n", "\n").replace('\\"', '"')
 
 
 def _number(text: str) -> int | float:
@@ -102,7 +72,9 @@ def _number(text: str) -> int | float:
 
 
 def _functor(text: str) -> str:
-    return text[1:-1] if text[0] == "'" else text
+    """A functor as Jason's parser keeps it: a quoted atom's quotes are part of its name, so
+    ``'abc'`` is another atom than ``abc`` and prints as ``'abc'``."""
+    return text
 
 
 _FORK_TOKENS = frozenset({"POR", "PAND"})
@@ -275,8 +247,8 @@ class Builder(Transformer[Tok, Any]):
     def test_goal(self, c: list[Any]) -> Deed:
         return self._deed(DeedKind.TEST, c[0], c[1])
 
-    def add_bel(self, c: list[Any]) -> Deed:
-        return self._deed(DeedKind.ADD_BEL, c[0], c[1])
+    def add_bel(self, c: list[Any]) -> Deed | _SignedLiteral:
+        return self._signed(DeedKind.ADD_BEL, c[0], c[1])
 
     def add_bel_new_focus(self, c: list[Any]) -> Deed:
         return self._deed(DeedKind.ADD_BEL_NEW_FOCUS, c[0], c[2])
@@ -287,8 +259,15 @@ class Builder(Transformer[Tok, Any]):
     def add_bel_end(self, c: list[Any]) -> Deed:
         return self._deed(DeedKind.ADD_BEL_END, c[0], c[2])
 
-    def del_bel(self, c: list[Any]) -> Deed:
-        return self._deed(DeedKind.DEL_BEL, c[0], c[1])
+    def del_bel(self, c: list[Any]) -> Deed | _SignedLiteral:
+        return self._signed(DeedKind.DEL_BEL, c[0], c[1])
+
+    def _signed(self, kind: DeedKind, tok: Tok, target: Term) -> Deed | _SignedLiteral:
+        # '-f(X)' with f an arithmetic function ('-math.abs(X)') may yet be a signed operand
+        # of a parenthesised expression, '(-math.abs(X)) < 2': decided where it is used
+        if isinstance(target, Struct) and target.is_internal:
+            return _SignedLiteral(kind, tok, target)
+        return self._deed(kind, tok, target)
 
     def del_bel_new_focus(self, c: list[Any]) -> Deed:
         return self._deed(DeedKind.DEL_BEL_NEW_FOCUS, c[0], c[2])
@@ -303,6 +282,8 @@ class Builder(Transformer[Tok, Any]):
 
     def _as_formula(self, x: Any) -> Formula:
         if type(x) is not _Expr:
+            if type(x) is _SignedLiteral:
+                return self._deed(x.kind, x.tok, x.target)  # the error it is, in a body
             return x  # type: ignore[no-any-return]
         t = x.term
         tt = type(t)
@@ -329,14 +310,43 @@ class Builder(Transformer[Tok, Any]):
             t.loc,
         )
 
-    def group(self, c: list[Any]) -> Body | Deed:
-        lpar, raw, op, right = c
-        if op is None:
+    def group(self, c: list[Any]) -> Body | _Expr:
+        # '(' plan_body ')' then any operators: as Jason, what reads as an expression is one
+        # ('(X + 1) > 3', '(-1) > 5', '((X)) < 2'); anything else is a parenthesised body.
+        lpar, raw = c[0], c[1]
+        if len(c) == 2:
+            if len(raw.items) == 1 and type(raw.items[0]) is _Expr:
+                return raw.items[0]  # its place decides, as for an expression without '('
             return self._body(raw)
-        if len(raw.items) != 1 or type(raw.items[0]) is not _Expr:
+        first = self._group_operand(raw)
+        if first is None:
             self.fail("only an expression can be compared, not a plan body", self.loc(lpar))
-        expr = RelExpr(RelOp(op.value), raw.items[0].term, right, self.loc(lpar))
-        return Deed(DeedKind.CONSTRAINT, expr, expr.loc)
+        self.prefix_nots.discard(id(first))  # the parentheses close a prefix `not`
+        return _Expr(_Climber([first, *c[2:]], self).parse())
+
+    def _group_operand(self, raw: _RawBody) -> Term | None:
+        """The expression a parenthesised body followed by an operator stands for: its only
+        formula, read as an expression (``-X``/``+X`` there is a sign, not a belief change)."""
+        if len(raw.items) != 1:
+            return None
+        x = raw.items[0]
+        kind: DeedKind
+        target: Term
+        loc: Loc | None
+        if type(x) is _Expr:
+            return x.term
+        if type(x) is _SignedLiteral:
+            kind, target, loc = x.kind, x.target, self.loc(x.tok)
+        elif type(x) is Deed and x.kind in (DeedKind.ADD_BEL, DeedKind.DEL_BEL):
+            kind, target, loc = x.kind, x.term, x.loc
+        else:
+            return None
+        return target if kind is DeedKind.ADD_BEL else UnaryMinus(target, loc)
+
+    def signed_expr(self, c: list[Any]) -> _Expr:
+        # a sign then what cannot be a belief ('-1 > X', '-(X) * 2'), or then a literal and an
+        # operator ('-X + 1 > 0'): an expression
+        return _Expr(_Climber([self.prefix(c[:2]), *c[2:]], self).parse())
 
     def if_stmt(self, c: list[Any]) -> If:
         # IF cond block elif_part* [ELSE block]: the optional part gives two placeholders
@@ -373,7 +383,7 @@ class Builder(Transformer[Tok, Any]):
         return Struct(
             functor,
             args if args is not None else (),
-            sorted_annots(annots.items) if annots is not None else (),
+            join_annots(annots.items, annots.tail) if annots is not None else (),
             neg is not None,
             ns,
             loc,
@@ -385,7 +395,7 @@ class Builder(Transformer[Tok, Any]):
             ns = None
         return Var(
             tok.value,
-            sorted_annots(annots.items) if annots is not None else (),
+            join_annots(annots.items, annots.tail) if annots is not None else (),
             neg is not None,
             ns,
             self.loc(tok),
@@ -611,6 +621,18 @@ class _Expr:
 
     def __init__(self, term: Term) -> None:
         self.term = term
+
+
+class _SignedLiteral:
+    """``+f(..)``/``-f(..)`` with ``f`` an internal function, at the start of a body formula:
+    a sign in a parenthesised expression, else an error (no belief change of an action)."""
+
+    __slots__ = ("kind", "target", "tok")
+
+    def __init__(self, kind: DeedKind, tok: Tok, target: Struct) -> None:
+        self.kind = kind
+        self.tok = tok
+        self.target = target
 
 
 class _RawBody:

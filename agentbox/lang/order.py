@@ -1,8 +1,13 @@
-"""The standard order of terms, used to keep annotation sets sorted and by ``.sort``.
+"""The standard order of terms (Jason's ``compareTo``): annotation sets, ``.sort``, ``.max``,
+``.min``, sets, priority queues, and ``<`` between terms that are not numbers.
 
-Variables < numbers < atoms < strings < structures < lists < other terms; structures compare
-by arity, then functor, then arguments left to right, then annotations — the order Jason's
-``.sort`` documents (``[5,10,b,c,casa,g,f(4),f(10),[3,4],[3,10]]``).
+Numbers < strings < lists < atoms and structures < variables (``Atom.compareTo``,
+``NumberTermImpl``, ``StringTermImpl``, ``ListTermImpl``, ``VarTerm`` in Jason 3.3). Numbers
+compare by value; strings by their text as Jason prints them, quotes included (``DefaultTerm``
+compares ``toString``); lists element by element, a list that is a prefix of another first and
+a variable tail last; literals by namespace, then functor, then ``~`` (positive first), then
+arguments left to right (a shorter argument list first), then annotations the same way;
+named variables by name, then the unnamed ones (``_``, and the engine's fresh ``#n``).
 """
 
 from __future__ import annotations
@@ -21,28 +26,48 @@ def order_key(t: Term) -> Key:
     """A sort key realising the standard order of terms."""
     tt = type(t)
     if tt is Number:
-        return (1, t.value)  # type: ignore[attr-defined]
+        return (0, t.value)  # type: ignore[attr-defined]
     if tt is Struct:
         s: Struct = t  # type: ignore[assignment]
-        if not s.args and not s.annots and not s.negated and s.ns is None:
-            return (2, s.functor)
         return (
-            4,
-            len(s.args),
+            3,
+            _DEFAULT_NS if s.ns is None else _ns_key(s.ns),
             s.functor,
-            tuple(order_key(a) for a in s.args),
             s.negated,
-            tuple(order_key(a) for a in s.annots),
+            tuple(order_key(a) for a in s.args) if s.args else (),
+            tuple(order_key(a) for a in s.annots) if s.annots else (),
         )
     if tt is String:
-        return (3, t.value)  # type: ignore[attr-defined]
+        return (1, t.value + '"')  # type: ignore[attr-defined]
     if tt is ListTerm:
         lt: ListTerm = t  # type: ignore[assignment]
-        tail = () if lt.tail is None else (order_key(lt.tail),)
-        return (5, tuple(order_key(i) for i in lt.items), tail)
+        key = (2, *(order_key(i) for i in lt.items))
+        return key if lt.tail is None else (*key, order_key(lt.tail))
     if tt is Var:
-        return (0, t.name)  # type: ignore[attr-defined]
-    return (6, type(t).__name__, repr(t))
+        name: str = t.name  # type: ignore[attr-defined]
+        if name[0] == "#" and name[1:].isdigit():
+            return (4, 1, int(name[1:]), name)
+        return (4, 1, -1, name) if name[0] == "_" else (4, 0, name)
+    # expressions, plan terms: Jason's are structures named by their operator
+    return (3, _DEFAULT_NS, _OTHER_NAMES.get(type(t).__name__, "{"), False, (), (), repr(t))
+
+
+# Jason's literals are in the namespace ``default`` unless one is written
+_DEFAULT_NS: Key = (0, "default")
+_OTHER_NAMES = {
+    "BinOp": "(",
+    "UnaryMinus": "(",
+    "RelExpr": "(",
+    "And": "&",
+    "Or": "|",
+    "Not": "not",
+}
+
+
+def _ns_key(ns: Term) -> Key:
+    if type(ns) is Struct:
+        return (0, ns.functor)
+    return (1, order_key(ns))
 
 
 def sorted_annots(annots: Iterable[Term]) -> tuple[Term, ...]:
@@ -51,4 +76,9 @@ def sorted_annots(annots: Iterable[Term]) -> tuple[Term, ...]:
     if len(unique) < 2:
         return tuple(unique)
     unique.sort(key=order_key)
+    # a tail (the marker ``|(R)`` of agentbox.lang.tails) stays at the end of the list
+    for n, t in enumerate(unique):
+        if type(t) is Struct and t.functor == "|":
+            unique.append(unique.pop(n))
+            break
     return tuple(unique)

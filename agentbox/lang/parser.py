@@ -10,7 +10,7 @@ from __future__ import annotations
 import gc
 import threading
 from collections.abc import Callable, Iterable, Sequence
-from pathlib import Path
+from pathlib import Path, PurePosixPath
 from typing import Any
 
 from lark import Lark
@@ -446,9 +446,18 @@ def _include(
     else:
         candidates = [here / name, *(Path(p) / name for p in include_path)]
     target = next((c for c in candidates if c.is_file()), None)
+    if target is None and not name.startswith("$jasonJar/"):
+        elsewhere = _elsewhere(name, include_path)
+        candidates += elsewhere
+        target = next((c for c in elsewhere if c.is_file()), None)
     if target is None:
-        searched = ", ".join(str(c.parent) for c in candidates)
-        raise fail(f"cannot find the included file '{name}' (searched {searched})")
+        searched = ", ".join(dict.fromkeys(str(c.parent) for c in candidates))
+        hint = (
+            "; a path of another machine is found with -I DIR, as DIR/<path> or DIR/<file name>"
+            if Path(name).is_absolute()
+            else ""
+        )
+        raise fail(f"cannot find the included file '{name}' (searched {searched}){hint}")
     resolved = target.resolve()
     if resolved in stack:
         chain = " -> ".join(p.name for p in (*stack[stack.index(resolved) :], resolved))
@@ -465,6 +474,24 @@ def _include(
             raise fail('the namespace of an include must be an atom, e.g. { include("m.asl", m) }')
         program = in_namespace(program, ns)
     return Directive(d.name, d.args, d.annots, d.items, program, d.loc)
+
+
+def _elsewhere(name: str, include_path: Sequence[Path]) -> list[Path]:
+    """Where an include not found as written is looked for next, in the include folders given
+    (``-I``, a project's ``aslSourcePath``; not agentbox's own library folders): an absolute
+    path — typically one of another machine, ``/home/pi/robot/x.asl`` — relative to each folder
+    (``DIR/home/pi/robot/x.asl``, as Jason's aslSourcePath lookup joins folder and path), then
+    the file name alone (``DIR/x.asl``) in each folder."""
+    library = set(default_include_path())
+    folders = [Path(p) for p in include_path if Path(p) not in library]
+    wanted = PurePosixPath(name.replace("\\", "/"))
+    out: list[Path] = []
+    if wanted.is_absolute():
+        rest = wanted.relative_to(wanted.anchor)
+        out += [f / rest for f in folders]
+    if len(wanted.parts) > 1:
+        out += [f / wanted.name for f in folders]
+    return out
 
 
 def _program(

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Callable
 from decimal import Decimal
 
 from agentbox.lang.ast import (
@@ -47,6 +48,7 @@ from agentbox.lang.ast import (
     Var,
     While,
 )
+from agentbox.lang.tails import split_tail
 
 __all__ = [
     "format_number",
@@ -66,31 +68,31 @@ _KEYWORDS = frozenset({"if", "elif", "else", "for", "while", "not", "div", "mod"
 # Binding strength of each expression form; higher binds tighter.
 _OR, _AND, _NOT, _REL, _ADD, _MUL, _POW, _UNARY, _ATOMIC = range(9)
 _ARITH_PREC = {"+": _ADD, "-": _ADD, "*": _MUL, "/": _MUL, "div": _MUL, "mod": _MUL, "**": _POW}
-_STR_ESCAPES = {
-    "\n": "\\n",
-    "\t": "\\t",
-    "\r": "\\r",
-    "\b": "\\b",
-    "\f": "\\f",
-    '"': '\\"',
-    "\\": "\\\\",
-}
+
+
+_LONG = 1 << 63  # Java's long: -2**63 .. 2**63 - 1
 
 
 def format_number(value: int | float) -> str:
-    """A number as Jason prints it: integral values without a decimal point, others like
-    Java's ``Double.toString`` (``0.5``, ``1.0E-5``, ``1.0E20``)."""
-    if type(value) is int:
+    """A number as Jason prints it (``NumberTermImpl.toString``): a value equal to the Java
+    ``long`` ``Math.round`` gives (saturating: ``2**63`` prints ``9223372036854775807``) is
+    that long, others are Java's ``Double.toString`` (``0.5``, ``1.0E-5``, ``3.2768E19``)."""
+    if type(value) is int and -_LONG <= value < _LONG:
         return str(value)
     v = float(value)
     if math.isnan(v):
         return "NaN"
     if math.isinf(v):
         return "Infinity" if v > 0 else "-Infinity"
-    if v == math.floor(v) and abs(v) < 9.2e18:
-        return str(int(v))
+    if v == math.floor(v) and -_LONG <= v <= _LONG:
+        return str(min(int(v), _LONG - 1))
     sign, digits, exp = Decimal(repr(v)).as_tuple()
     ds = "".join(map(str, digits)).rstrip("0") or "0"
+    if len(ds) == 1:  # Java takes the closest 2-digit decimal when 1 digit would do
+        closer = f"{v:.1e}"
+        if float(closer) == v:
+            sign, digits, exp = Decimal(closer).as_tuple()
+            ds = "".join(map(str, digits)).rstrip("0") or "0"
     point = len(digits) + int(exp)  # position of the decimal point in `digits`
     s = "-" if sign else ""
     if 1e-3 <= abs(v) < 1e7:
@@ -104,22 +106,18 @@ def format_number(value: int | float) -> str:
 
 
 def _quote_atom(name: str) -> str:
-    if _PLAIN_ATOM.match(name) and name not in _KEYWORDS:
+    # a quoted atom's quotes are part of its name, as in Jason ('abc' is not abc)
+    if name.startswith("'") or (_PLAIN_ATOM.match(name) and name not in _KEYWORDS):
         return name
     return "'" + name + "'"
 
 
 def _quote_string(value: str) -> str:
-    out = []
-    for ch in value:
-        esc = _STR_ESCAPES.get(ch)
-        if esc is not None:
-            out.append(esc)
-        elif ord(ch) < 32:
-            out.append(f"\\{ord(ch):03o}")
-        else:
-            out.append(ch)
-    return '"' + "".join(out) + '"'
+    """A string as source text that reads back as ``value``: Jason's parser replaces only
+    ``\\n`` and ``\\"`` (``agentbox.lang.builder.unescape``), so only those are escaped."""
+    if '"' in value or "\n" in value:
+        value = value.replace('"', '\\"').replace("\n", "\\n")
+    return '"' + value + '"'
 
 
 def format_term(t: Term) -> str:
@@ -205,10 +203,7 @@ def jason_text(t: Term) -> str:
         if not t.annots:
             return _var(t)
         return (
-            _var(Var(t.name, (), t.negated, t.ns))
-            + "["
-            + ",".join(jason_text(a) for a in t.annots)
-            + "]"
+            _var(Var(t.name, (), t.negated, t.ns)) + "[" + _annot_items(t.annots, jason_text) + "]"
         )
     if type(t) is RelExpr:
         return f"({jason_text(t.left)} {t.op.value} {jason_text(t.right)})"
@@ -222,13 +217,22 @@ def jason_text(t: Term) -> str:
         return f"({jason_text(t.left)}{_JASON_ARITH[t.op.value]}{jason_text(t.right)})"
     if type(t) is UnaryMinus:
         return f"(-{jason_text(t.operand)})"
+    if type(t) is String:  # StringTermImpl.toString: the characters as they are, in quotes
+        return '"' + t.value + '"'
     return _bare(t)
 
 
 def _annots(annots: tuple[Term, ...]) -> str:
     if not annots:
         return ""
-    return "[" + ",".join(_term(a, _ADD) for a in annots) + "]"
+    return "[" + _annot_items(annots, lambda a: _term(a, _ADD)) + "]"
+
+
+def _annot_items(annots: tuple[Term, ...], text: Callable[[Term], str]) -> str:
+    """The annotations joined by commas, a tail (``|R``) last."""
+    items, tail = split_tail(annots)
+    out = ",".join(text(a) for a in items)
+    return out if tail is None else f"{out}|{text(tail)}"
 
 
 def _prefix(negated: bool, ns: Term | None) -> str:
@@ -255,7 +259,7 @@ def _struct(s: Struct, jason: bool = False) -> str:
         if s.args:
             head += "(" + ",".join(jason_text(a) for a in s.args) + ")"
         if s.annots:
-            head += "[" + ",".join(jason_text(a) for a in s.annots) + "]"
+            head += "[" + _annot_items(s.annots, jason_text) + "]"
         return head
     if s.args:
         head += "(" + ",".join(_term(a, _OR) for a in s.args) + ")"
@@ -293,7 +297,8 @@ def _plan_inline(p: Plan) -> str:
     if label:
         parts.append(label)
     parts.append(print_trigger(p.trigger))
-    if p.context is not None:
+    # Jason's Plan.setContext: a context `true` is none, and a plan term shows none
+    if p.context is not None and p.context != Struct("true"):
         parts.append(": " + format_term(p.context))
     if p.body:
         parts.append("<- " + "; ".join(_formula(f, 0) for f in p.body))

@@ -20,22 +20,25 @@ from typing import Any
 
 from agentbox.lang.ast import Plan, Rule, Struct, Trigger, TriggerOp, TriggerType
 from agentbox.lang.parser import parse_file, parse_literal, parse_program
-from agentbox.semantics.beliefs import SOURCE_SELF, has_source
+from agentbox.semantics.beliefs import SOURCE_SELF, BeliefBase, has_source
 from agentbox.semantics.cycle import reason
-from agentbox.semantics.program import load_agent
-from agentbox.semantics.selection import JasonSelection, PrioritySelection, Selection
+from agentbox.semantics.program import AgentConfig, load_agent
+from agentbox.semantics.selection import (
+    DEFAULT_PRIORITY,
+    JasonSelection,
+    PrioritySelection,
+    Selection,
+)
 from agentbox.semantics.state import AgentState, Event, Intention, Message
 from agentbox.semantics.step import Step, Transition
 
 __all__ = ["Agent", "default_selection"]
 
-_CATEGORIES = ("safety", "health", "map", "mission", "navigation", "movement")
-
 
 def default_selection(state: AgentState) -> Selection:
     """Agent in a Box prioritised selection when the program has behaviour category beliefs
     (``safety(pedestrian)``...), else Jason's."""
-    for category in _CATEGORIES:
+    for category in DEFAULT_PRIORITY:
         if state.beliefs.predicate(category, 1):
             return PrioritySelection()
     return JasonSelection()
@@ -136,8 +139,43 @@ class Agent:
     @property
     def idle(self) -> bool:
         """Nothing to do: no events, intentions, pending actions, messages or feedback."""
+        return not (self.busy or self._step.waiting)
+
+    @property
+    def busy(self) -> bool:
+        """Something to do but wait on time: events, running intentions, pending actions,
+        messages or feedback."""
         s = self._step
-        return not (s.events or s.running or s.pending or s.waiting or s.mailbox or s.feedback)
+        return bool(s.events or s.running or s.pending or s.mailbox or s.feedback)
+
+    @property
+    def acting(self) -> bool:
+        """Actions were issued whose results have not come back."""
+        return bool(self._step.pending)
+
+    def deadlines(self) -> list[int]:
+        """The times (ms of the agent's clock) its ``.wait`` intentions wake at (those with a
+        deadline)."""
+        return [w.until for w in self._step.waiting if w.until > 0]
+
+    @property
+    def clock(self) -> int:
+        """The agent's clock (ms); a runner that keeps the time sets it before each cycle."""
+        return self._step.clock
+
+    @clock.setter
+    def clock(self, ms: int) -> None:
+        self._step.clock = ms
+
+    @property
+    def config(self) -> AgentConfig:
+        """What does not change while the agent runs: its name, actions and settings."""
+        return self._step.config
+
+    @property
+    def belief_base(self) -> BeliefBase:
+        """The current belief base (immutable), for queries such as behaviour categories."""
+        return self._step.beliefs
 
     @property
     def runnable(self) -> bool:
@@ -146,7 +184,7 @@ class Agent:
         s = self._step
         if s.events or s.running or s.mailbox or s.feedback:
             return True
-        return any(w.until > 0 for w in s.waiting)
+        return bool(self.deadlines())
 
     @property
     def stopped(self) -> bool:

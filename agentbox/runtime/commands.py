@@ -10,19 +10,18 @@ from typing import TextIO
 from agentbox.errors import BadInput
 from agentbox.runtime.project import ProjectError, load_project
 from agentbox.runtime.runner import Runner, RunOptions
-from agentbox.semantics.selection import JasonSelection, PrioritySelection, Selection
+from agentbox.semantics.selection import Selection, selection_named
 
-__all__ = ["run_command"]
+__all__ = ["check_trace_file", "chosen_selection", "run_command"]
 
 
-def _selection(name: str | None) -> Selection | None:
-    if name is None:
-        return None
-    if name == "priority":
-        return PrioritySelection()
-    if name == "authors":
-        return PrioritySelection(functor_only=True)
-    return JasonSelection()
+def chosen_selection(name: str | None) -> Selection | None:
+    """The selection named on the command line (None: the agent's default); bad input for a
+    name no selection is registered under."""
+    try:
+        return selection_named(name)
+    except ValueError as e:
+        raise BadInput(str(e)) from None
 
 
 def check_trace_file(trace_file: str) -> None:
@@ -63,7 +62,7 @@ def run_command(
     environment). Bad input raises an exception the CLI reports with status 2."""
     out = out or sys.stdout
     err = err or sys.stderr
-    sel = _selection(selection)
+    sel = chosen_selection(selection)
     if trace_file:
         check_trace_file(trace_file)
     if len(targets) == 1 and (Path(targets[0]) / "model.py").is_file():
@@ -103,7 +102,7 @@ def run_command(
     if verbose:
         for a in project.agents:
             err.write(f"[{a.name}] selection: {a.selection.name}\n")
-            for w in a._step.config.warnings:
+            for w in a.config.warnings:
                 err.write(f"[{a.name}] warning: {w}\n")
     result = runner.run()
     for m in result.messages:

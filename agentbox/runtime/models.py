@@ -1,6 +1,7 @@
 """Model folders: ``agentbox run models/grid --scenario NAME``.
 
-A model folder holds ``model.py``, the domain agent ``agent.asl`` and ``scenarios/*.toml``.
+A model folder holds ``model.py``, the domain agent ``agent.asl`` and ``scenarios/*.toml`` (and
+optionally ``actions.py``, its own internal actions, imported with ``model.py``).
 ``model.py`` is a few functions (the same for every model, so that the runner and the checker
 need to know nothing of grids, cars or mail):
 
@@ -23,7 +24,7 @@ from agentbox.lang.ast import Struct
 from agentbox.lang.printer import format_term, print_trigger
 from agentbox.runtime.agent import Agent
 from agentbox.runtime.environment import Environment
-from agentbox.runtime.pyfile import PythonFileError, load_python_file
+from agentbox.runtime.pyfile import ACTIONS_FILE, PythonFileError, load_actions, load_python_file
 from agentbox.runtime.runner import Runner, RunOptions
 from agentbox.semantics.selection import Selection, category_of
 from agentbox.semantics.step import Transition
@@ -100,6 +101,10 @@ def load_model(folder: str | Path) -> Model:
         module = load_python_file(source, module_name)
     except PythonFileError as e:
         raise ModelError(f"{source}: {e}") from None
+    try:
+        load_actions(folder)
+    except PythonFileError as e:
+        raise ModelError(f"{folder / ACTIONS_FILE}: {e}") from None
     for needed in ("load_scenario", "scenarios", "beliefs", "goals", "environment"):
         if not hasattr(module, needed):
             raise ModelError(f"{source}: a model must define {needed}()")
@@ -152,7 +157,7 @@ class _CategoryLog:
     def __call__(self, agent: Agent, t: Transition) -> None:
         if t.event is None or t.plan is None:
             return
-        category = category_of(agent._step.beliefs, t.event.trigger) or "uncategorised"
+        category = category_of(agent.belief_base, t.event.trigger) or "uncategorised"
         if category == self.current:
             return
         self.current = category

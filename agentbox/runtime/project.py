@@ -1,7 +1,8 @@
 """What ``agentbox run`` runs: agent files, a Jason ``.mas2j`` project, or a model folder.
 
 - ``a.asl b.asl``: one agent per file, named after the file; ``name=file.asl`` names it.
-- ``project.mas2j``: the project's agents (with their counts and options) and environment.
+- ``project.mas2j``: the project's agents (with their counts and options) and environment; an
+  ``actions.py`` beside it is imported first (the project's own internal actions).
 - a folder with ``model.py``: an environment model (see ``docs/models.md``), its agent and
   a scenario.
 """
@@ -15,6 +16,7 @@ from agentbox.lang.parser import parse_file
 from agentbox.runtime.agent import Agent
 from agentbox.runtime.environment import Environment, EnvironmentError, load_environment
 from agentbox.runtime.mas2j import Mas2jError, parse_mas2j
+from agentbox.runtime.pyfile import ACTIONS_FILE, PythonFileError, load_actions
 from agentbox.semantics.program import load_agent
 from agentbox.semantics.selection import Selection
 
@@ -114,6 +116,10 @@ def _from_mas2j(
         mas = parse_mas2j(path)
     except Mas2jError as e:
         raise ProjectError(str(e)) from None
+    try:
+        load_actions(path.parent)
+    except PythonFileError as e:
+        raise ProjectError(f"{path.parent / ACTIONS_FILE}: {e}") from None
     agents: list[Agent] = []
     for decl in mas.agents:
         if decl.java_classes:

@@ -1,4 +1,5 @@
-"""Loading a user's Python file (an environment, a model) as a module, by path."""
+"""Loading a user's Python file (an environment, a model, a project's internal actions) as a
+module, by path."""
 
 from __future__ import annotations
 
@@ -7,7 +8,7 @@ import sys
 from pathlib import Path
 from types import ModuleType
 
-__all__ = ["PythonFileError", "load_python_file"]
+__all__ = ["ACTIONS_FILE", "PythonFileError", "load_actions", "load_python_file"]
 
 
 class PythonFileError(Exception):
@@ -28,3 +29,17 @@ def load_python_file(path: Path, module_name: str) -> ModuleType:
         del sys.modules[module_name]
         raise PythonFileError(f"{type(e).__name__}: {e}") from None
     return module
+
+
+ACTIONS_FILE = "actions.py"
+
+
+def load_actions(folder: Path) -> ModuleType | None:
+    """Import a project's own internal actions: the file ``actions.py`` in ``folder``, if there
+    is one, whose ``@internal_action`` / ``@body_action`` decorators register them for the
+    agents loaded afterwards (None: there is no such file)."""
+    source = folder / ACTIONS_FILE
+    if not source.is_file():
+        return None
+    tag = "".join(c if c.isalnum() else "_" for c in folder.resolve().name)
+    return load_python_file(source, f"agentbox_actions_{tag}")

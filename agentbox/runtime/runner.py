@@ -3,7 +3,8 @@
 Synchronous (the default), one round at a time: the environment updates; then each agent in
 turn (in the order they were declared) perceives, reads the messages delivered to it, runs one
 reasoning cycle and acts — its actions are executed at once and their results reach it at its
-next cycle; messages sent in a round are delivered at the start of the next. The run ends when
+next cycle; a message goes straight into its receiver's mailbox, so a receiver later in the
+round reads it in that round (Jason's local architecture). The run ends when
 every agent is idle and the environment has nothing more to happen, when an agent runs
 ``.stopMAS``, or after ``max_cycles`` rounds.
 
@@ -108,8 +109,8 @@ class Runner:
         self._start = time.monotonic()
         self._steps = 0
         # the system's clock (ms): the time of the current round
-        self.clock = max((a._step.clock for a in self.agents), default=0)
-        self._tick = min((a._step.config.tick for a in self.agents), default=1)
+        self.clock = max((a.clock for a in self.agents), default=0)
+        self._tick = min((a.config.tick for a in self.agents), default=1)
 
     # ---- environment calls (user code: every exception is reported, not raised) -------------
 
@@ -143,12 +144,11 @@ class Runner:
 
     def _cycle(self, agent: Agent, percepts: list[Struct] | None) -> Step:
         options = self.options
-        working = agent._step
-        working.clock = self.clock - working.config.tick  # the cycle adds its tick
+        agent.clock = self.clock - agent.config.tick  # the cycle adds its tick
         messages = self.inbox.pop(agent.name, ()) if self.inbox else ()
         feedback = self.feedback.pop(agent.name, ()) if self.feedback else ()
         tracing = options.trace is not None
-        before = set(working.beliefs.percepts()) if tracing else None
+        before = set(agent.belief_base.percepts()) if tracing else None
         step = agent.advance(percepts, messages, feedback, jump_clock=False)
         name = agent.name
         if step.outputs:
@@ -226,21 +226,23 @@ class Runner:
         self.err.write(f"[{agent.name}] " + "; ".join(parts) + "\n")
 
     def _deliver(self, sender: Agent, m: Message) -> None:
-        """Queue a message sent this round; :meth:`_post` delivers it when the round is over."""
+        """Put a message straight into its receiver's mailbox, as Jason's local architecture
+        does (LocalAgArch.sendMsg): a receiver whose cycle comes later in the round reads it in
+        this round, the sender itself and the agents before it in the next."""
         if m.receiver == "*":
             for a in self.agents:
                 if a.name != sender.name:
-                    self._outbox[a.name].append(
+                    self.inbox[a.name].append(
                         Message(m.sender, a.name, m.ilf, m.content, m.msg_id, m.in_reply_to)
                     )
             return
         if m.receiver not in self.by_name:  # .send checks first; an agent may not know them
             self.err.write(f"[{sender.name}] .send: there is no agent called {m.receiver}\n")
             return
-        self._outbox[m.receiver].append(m)
+        self.inbox[m.receiver].append(m)
 
     def _post(self) -> None:
-        """The end of a round: the messages sent in it reach their receivers' mailboxes."""
+        """The end of a round: the directory's news reach their subscribers' mailboxes."""
         if self._outbox:
             for name, messages in self._outbox.items():
                 self.inbox[name].extend(messages)
@@ -253,15 +255,11 @@ class Runner:
         intentions, messages or action results anywhere."""
         if self.inbox or self._outbox or any(self.feedback.values()):
             return False
-        for a in self.agents:
-            s = a._step
-            if s.events or s.running or s.mailbox or s.feedback or s.pending:
-                return False
-        return True
+        return not any(a.busy for a in self.agents)
 
     def _next_deadline(self) -> int | None:
         """The earliest deadline of the agents' waiting intentions (None: there is none)."""
-        deadlines = [w.until for a in self.agents for w in a._step.waiting if w.until > 0]
+        deadlines = [d for a in self.agents for d in a.deadlines()]
         return min(deadlines) if deadlines else None
 
     def _wall(self) -> int:
@@ -322,12 +320,9 @@ class Runner:
             stop = False
             busy = False
             for agent in agents:
-                s = agent._step
                 if (
                     not perceivable
-                    and not (
-                        s.events or s.running or s.pending or s.waiting or s.mailbox or s.feedback
-                    )
+                    and agent.idle
                     and agent.name not in self.inbox
                     and agent.name not in self.feedback
                 ):
@@ -345,7 +340,7 @@ class Runner:
                             )
                         )
                 stop = stop or step.stopped
-                busy = busy or bool(s.events or s.running or s.mailbox)
+                busy = busy or bool(step.events or step.running or step.mailbox)
             self._post()
             rounds += 1
             if stop:
@@ -440,7 +435,7 @@ class Runner:
                 rounds += 1
                 if any(a.stopped for a in self.agents):
                     return RunResult(rounds, "stopMAS", self.errors)
-                waiting_actions = any(a._step.pending for a in self.agents)
+                waiting_actions = any(a.acting for a in self.agents)
                 if all(a.idle for a in self.agents) and not self.inbox and not waiting_actions:
                     finished = getattr(env, "finished", None)
                     if finished is None or finished():

@@ -3,7 +3,8 @@
 An internal action gets a :class:`Call`: its arguments (instantiated), the substitution, the
 belief base and a few operations on the agent (output text, suspend the intention, drop
 intentions, send messages...). It returns True (go on with ``call.subst``), False (the action
-fails: the goal fails with ``error(ia_failed)``), or an iterator of substitutions (the first is
+fails: the goal fails with ``error(ia_failed)`` and an empty message; raising a
+:class:`ReasoningError` is Jason's throwing a JasonException), or an iterator of substitutions (the first is
 taken; none is a failure). Internal actions that only answer questions (``.member``) are
 written once as query functions and serve in contexts, rules and bodies alike; an internal
 action with effects used in a context or a rule gets a :func:`query_call`, without an
@@ -16,8 +17,8 @@ from collections.abc import Callable, Iterator
 from typing import TYPE_CHECKING, Any
 
 from agentbox.lang.ast import CodeTerm, Deed, DeedKind, Plan, Struct, Term
-from agentbox.semantics.errors import ReasoningError
-from agentbox.semantics.state import IM, Cont, Intention, Waiting
+from agentbox.semantics.errors import IA_FAILED, INTERNAL_ACTION, ReasoningError
+from agentbox.semantics.state import IM, Intention, Waiting
 from agentbox.semantics.terms import Subst, resolve, unify
 
 if TYPE_CHECKING:
@@ -116,7 +117,7 @@ class Call:
         im = self.im
         if im is None:
             raise ReasoningError(
-                "ia_failed", "only an internal action in a plan body can suspend its intention"
+                INTERNAL_ACTION, "only an internal action in a plan body can suspend its intention"
             )
         self.suspended = Waiting(
             self.intention.replace_top(im.with_body(im.body, self.subst)), reason, until, key
@@ -128,7 +129,7 @@ class Call:
 
 def run_internal_action(step: Step, i: Intention, im: IM, d: Deed) -> None:
     """Execute the internal action of body formula ``d`` (ExecInt's internal action branch)."""
-    from agentbox.semantics.rules import _continue, _show
+    from agentbox.semantics.rules import _continue
 
     term = d.term
     assert isinstance(term, Struct)
@@ -140,9 +141,7 @@ def run_internal_action(step: Step, i: Intention, im: IM, d: Deed) -> None:
             raise ReasoningError("unknown_internal_action", f"there is no internal action {name}")
         answer = next(iter(query_fn(term.args, im.subst, step.query)), None)
         if answer is None:
-            raise ReasoningError(
-                "ia_failed", f"{_show(resolve(term, im.subst, step.query))} failed"
-            )
+            raise ReasoningError(IA_FAILED, "")  # Jason: error_msg("")
         from agentbox.semantics.rules import settle
 
         _continue(
@@ -154,13 +153,11 @@ def run_internal_action(step: Step, i: Intention, im: IM, d: Deed) -> None:
     call = Call(step, i, im, d)
     result = action(call)
     if result is None or result is False:
-        raise ReasoningError("ia_failed", f"{_show(resolve(term, im.subst, step.query))} failed")
+        raise ReasoningError(IA_FAILED, "")  # Jason: error_msg("")
     if result is not True:
         answer = next(iter(result), None)
         if answer is None:
-            raise ReasoningError(
-                "ia_failed", f"{_show(resolve(term, im.subst, step.query))} failed"
-            )
+            raise ReasoningError(IA_FAILED, "")  # Jason: error_msg("")
         call.subst = answer
     if call.done:
         return
@@ -186,7 +183,8 @@ def query_call(step: Step, action: BodyAction, lit: Struct, s: Subst) -> Iterato
     name = lit.functor
     if name in NOT_IN_CONTEXT:
         raise ReasoningError(
-            "ia_failed", f"the internal action {name} cannot be used in a plan context or a rule"
+            INTERNAL_ACTION,
+            f"the internal action {name} cannot be used in a plan context or a rule",
         )
     call = Call(step, _NO_INTENTION, None, None, lit.args, s)
     result = action(call)
@@ -222,14 +220,3 @@ def plan_term_change(step: Step, i: Intention, im: IM, d: Deed, term: CodeTerm) 
 
         step.plans = PlanLibrary.of(kept)
     _continue(step, i, _advance(im))
-
-
-def answers(it: Iterator[Subst] | bool) -> Iterator[Subst]:
-    """Helper for query functions written as generators."""
-    if isinstance(it, bool):
-        return iter(())
-    return it
-
-
-def body_of(formulas: tuple[Any, ...], rest: Cont | None) -> Cont | None:
-    return Cont.of(formulas, rest)

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
 
-from agentbox.lang.ast import CodeTerm, ListTerm, Rule, Struct, Term, _Node
+from agentbox.lang.ast import CodeTerm, ExprNode, ListTerm, Rule, Struct, Term
 from agentbox.semantics.beliefs import BeliefBase
 
 __all__ = ["PURE", "Reads", "reads"]
@@ -77,7 +77,7 @@ def _mentioned(body: Term) -> Iterator[Struct | None]:
             stack.extend(t.items)
             if t.tail is not None:
                 stack.append(t.tail)
-        elif isinstance(t, _Node):
+        elif isinstance(t, ExprNode):
             stack.extend(getattr(t, f) for f in t._fields if f != "op")
         elif tt is CodeTerm or not isinstance(t, Term):
             yield None

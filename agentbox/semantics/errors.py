@@ -1,14 +1,34 @@
 """Errors raised while reasoning: each becomes a failure of the intention that caused it.
 
 Jason turns them into the ``-!g`` failure event with ``error(...)`` and ``error_msg(...)``
-annotations; ``error`` names the error class (``ia_failed``, ``arith_error``...).
+annotations; ``error`` names the error class. For internal actions the rule is Jason's
+(``TransitionSystem`` and ``JasonException``): an action that answers false, or no answer, fails
+with ``ia_failed`` and an empty message; one that throws a ``JasonException`` fails with that
+exception's error, ``internal_action`` unless it names another (``wrong_arguments``), and its
+message; any other exception with ``unknown``.
 """
 
 from __future__ import annotations
 
 from typing import Any
 
-__all__ = ["ReasoningError", "RecursionLimit"]
+__all__ = [
+    "IA_FAILED",
+    "INTERNAL_ACTION",
+    "UNKNOWN",
+    "WRONG_ARGUMENTS",
+    "ReasoningError",
+    "RecursionLimit",
+]
+
+# an internal action answered false (or gave no answer)
+IA_FAILED = "ia_failed"
+# an internal action threw a JasonException (the exception's default error)
+INTERNAL_ACTION = "internal_action"
+# an internal action's arguments are wrong (JasonException.createWrongArgument...)
+WRONG_ARGUMENTS = "wrong_arguments"
+# an internal action threw something other than a JasonException
+UNKNOWN = "unknown"
 
 
 class ReasoningError(Exception):

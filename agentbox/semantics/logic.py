@@ -15,6 +15,7 @@ Rules and non-ground facts are renamed apart at each use. A query that goes deep
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Iterator
+from itertools import combinations
 from typing import TYPE_CHECKING, Any
 
 from agentbox.lang.ast import (
@@ -38,13 +39,14 @@ from agentbox.lang.ast import (
     atom,
 )
 from agentbox.lang.order import order_key, sorted_annots
+from agentbox.lang.tails import split_tail
 from agentbox.semantics.errors import ReasoningError, RecursionLimit
 from agentbox.semantics.terms import Subst, deref, free_vars, resolve, substitute, unify
 
 if TYPE_CHECKING:
     from agentbox.semantics.beliefs import BeliefBase
 
-__all__ = ["DEFAULT_MAX_DEPTH", "Query", "QueryFunction", "solve", "solve_first"]
+__all__ = ["DEFAULT_MAX_DEPTH", "Query", "QueryFunction", "matches", "solve", "solve_first"]
 
 DEFAULT_MAX_DEPTH = 400
 
@@ -81,6 +83,12 @@ class Query:
         self.depth = 0
         # the reasoning step this query belongs to (clock, random numbers, .set/.queue objects)
         self.step: Any = None
+
+    @classmethod
+    def of(cls, beliefs: BeliefBase, config: Any) -> Query:
+        """The query over ``beliefs`` with an agent's internal actions, functions and depth
+        limit (``config``: its :class:`~agentbox.semantics.program.AgentConfig`)."""
+        return cls(beliefs, config.query_actions, config.functions, config.max_depth)
 
     # the Evaluator protocol of agentbox.semantics.terms
     def function(self, name: str, arity: int) -> Callable[[tuple[Term, ...]], Term] | None:
@@ -231,25 +239,43 @@ def _beliefs(lit: Struct, s: Subst, q: Query) -> Iterator[Subst]:
             yield from _rule(lit, item, s, q)  # type: ignore[arg-type]
 
 
+def matches(lit: Struct, s: Subst, q: Query) -> Iterator[tuple[Subst, Struct | None]]:
+    """Each answer to the literal ``lit`` from the beliefs and rules, in the base's order, with
+    the belief it matched (None when a rule gave it) — what Jason's ``Content[|Annots]`` query
+    of its askOne answer sees (``kqmlPlans.asl``, ``bel_no_source_self``)."""
+    annots_open = bool(lit.annots) and not all(a.ground for a in lit.annots)
+    for item in q.beliefs.candidates(lit, None):
+        if type(item) is Struct:
+            fact: Struct = item
+            if not fact.ground:
+                fact = substitute(fact, q.fresh(free_vars(fact)))  # type: ignore[assignment]
+            if annots_open and fact.annots:
+                for s1 in _with_annots(lit, fact, s, q):
+                    yield s1, fact
+            else:
+                one = unify(lit, fact, s, q)
+                if one is not None:
+                    yield one, fact
+        else:
+            for s1 in _rule(lit, item, s, q):  # type: ignore[arg-type]
+                yield s1, None
+
+
 def _with_annots(lit: Struct, fact: Struct, s: Subst, q: Query) -> Iterator[Subst]:
-    """Every way the query's annotations (some with variables) match the belief's."""
-    bare = Struct(lit.functor, lit.args, (), lit.negated, lit.ns)
-    s0 = unify(bare, fact, s, q)
-    if s0 is None:
-        return
-    yield from _match_annots(lit.annots, 0, fact.annots, s0, q)
-
-
-def _match_annots(
-    mine: tuple[Term, ...], i: int, theirs: tuple[Term, ...], s: Subst, q: Query
-) -> Iterator[Subst]:
-    if i == len(mine):
-        yield s
-        return
-    for a in theirs:
-        s1 = unify(mine[i], a, s, q)
+    """Every way the query's annotations (some with variables) match the belief's, as Jason's
+    ``Literal.logicalConsequence``: the belief with each subset of its annotations of the
+    query's size, in order (``p[X,Y]`` and ``p[a,b,c]``: ``[a,b]``, ``[a,c]``, ``[b,c]``); a
+    query with a tail (``p[A|R]``) unifies once, without backtracking on annotations."""
+    items, tail = split_tail(lit.annots)
+    if tail is not None:
+        s1 = unify(lit, fact, s, q)
         if s1 is not None:
-            yield from _match_annots(mine, i + 1, theirs, s1, q)
+            yield s1
+        return
+    for subset in combinations(fact.annots, len(items)):
+        s1 = unify(lit, fact.with_annots(subset), s, q)
+        if s1 is not None:
+            yield s1
 
 
 def _rule(lit: Struct, rule: Rule, s: Subst, q: Query) -> Iterator[Subst]:

@@ -1,7 +1,11 @@
 """Receiving messages (the ProcMsg rule) and sending them, with Jason's performatives.
 
-Jason implements most performatives in AgentSpeak (its ``kqmlPlans.asl``); agentbox handles
-them directly with the same effects:
+As in Jason (``TransitionSystem.applyProcMsg``), a literal told, to achieve or signalled is
+handled in ProcMsg itself; any other message becomes the goal
+``!kqml_received(Sender, Performative, Content, MsgId)``, which plans handle — the agent's
+own, then the default plans of :mod:`agentbox.semantics.kqml` (Jason's ``kqmlPlans.asl``),
+taking reasoning cycles as Jason's do. An agent with plans of its own for
+``+!kqml_received`` gets every message that way. The default plans give these effects:
 
 | performative | effect on the receiver |
 | --- | --- |
@@ -17,10 +21,10 @@ them directly with the same effects:
 
 A reply to a question asked with a fourth argument resumes the intention that asked, binding
 that argument (a late reply, after the timeout, is ignored); the reply to a question asked
-without one is handled as any other message: a ``tell`` is believed. Anonymous variables of a
-question are answered like named ones (``askOne price(pear,_)`` gets ``price(pear,5)``). One
-difference: Jason answers ``askOne`` through a test goal, so its ``+?c`` plans could answer;
-agentbox answers from beliefs and rules only.
+without one is handled as any other message: a ``tell`` is believed. The answer to ``askOne
+c`` is the first belief matching ``c``, with its annotations but ``source(self)``; without one,
+the test goal ``?c[source(Sender)]`` (which ``+?c`` plans may answer). The asker sees it with
+the answerer as source, nested: ``v(1)[source(listener)[source(sender)]]``.
 """
 
 from __future__ import annotations
@@ -31,7 +35,6 @@ from agentbox.lang.ast import (
     CodeTerm,
     Deed,
     ListTerm,
-    Plan,
     String,
     Struct,
     Term,
@@ -42,16 +45,22 @@ from agentbox.lang.ast import (
     atom,
 )
 from agentbox.lang.order import sorted_annots
-from agentbox.semantics.beliefs import source
-from agentbox.semantics.errors import ReasoningError
-from agentbox.semantics.logic import solve, solve_first
+from agentbox.semantics.program import DEFAULT_PLANS_FROM
 from agentbox.semantics.state import Event, Intention, Message, Waiting
-from agentbox.semantics.terms import free_vars, resolve, substitute, unify
+from agentbox.semantics.terms import resolve, unify
 
 if TYPE_CHECKING:
     from agentbox.semantics.step import Step
 
-__all__ = ["PERFORMATIVES", "handle_message", "send", "trigger_in"]
+__all__ = [
+    "KQML_RECEIVED",
+    "PERFORMATIVES",
+    "handle_message",
+    "has_user_kqml_plans",
+    "nested_source",
+    "send",
+    "trigger_in",
+]
 
 PERFORMATIVES = frozenset(
     {
@@ -89,11 +98,22 @@ def send(
     return msg_id
 
 
-def _with_source(content: Term, sender: str) -> Term:
+def nested_source(content: Term, src: Term) -> Term:
+    """Jason's ``.add_nested_source``: a literal's ``source`` annotations become those of a new
+    ``source(src)`` (``v(1)[source(bob)]`` from alice is ``v(1)[source(alice)[source(bob)]]``);
+    a list, each member; anything else as it is."""
+    if type(content) is ListTerm:
+        return ListTerm(tuple(nested_source(t, src) for t in content.items))
     if type(content) is Struct:
         lit: Struct = content
-        return lit.with_annots(sorted_annots((*lit.annots, source(sender))))
+        old = tuple(a for a in lit.annots if type(a) is Struct and a.functor == "source")
+        rest = tuple(a for a in lit.annots if not (type(a) is Struct and a.functor == "source"))
+        return lit.with_annots(sorted_annots((*rest, Struct("source", (src,), sorted_annots(old)))))
     return content
+
+
+def _with_source(content: Term, sender: str) -> Term:
+    return nested_source(content, atom(sender))
 
 
 class Answers:
@@ -146,117 +166,43 @@ def handle_message(step: Step, msg: Message) -> None:
         # the reply to an asynchronous question: an ordinary message
     ilf = msg.ilf
     content = msg.content
-    q = step.query
-    if ilf == "tell":
-        # a list is told member by member (Jason's kqmlReceivedTellList)
-        for told in content.items if type(content) is ListTerm else (content,):
-            if type(told) is Struct:
-                bb, added = step.beliefs.add(_with_source(told, sender))  # type: ignore[arg-type]
-                step.set_beliefs(bb)
-                if added is not None:
-                    step.added += (added,)
-                    step.events += (Event(Trigger(TriggerOp.ADD, TriggerType.BELIEF, added)),)
-    elif ilf == "untell":
-        if type(content) is Struct:
-            bb, removed = step.beliefs.remove(_with_source(content, sender))  # type: ignore[arg-type]
+    if type(content) is Struct and not has_user_kqml_plans(step):
+        # Jason's shortcut past its kqmlPlans (TransitionSystem.applyProcMsg): a literal told,
+        # asked to be achieved or signalled is handled at once
+        if ilf == "tell":
+            bb, added = step.beliefs.add(_with_source(content, sender))  # type: ignore[arg-type]
             step.set_beliefs(bb)
-            if removed is not None:
-                step.removed += (removed,)
-                step.events += (Event(Trigger(TriggerOp.DEL, TriggerType.BELIEF, removed)),)
-    elif ilf == "achieve":
-        # a list is a goal per member (Jason's kqmlReceivedAchieveList)
-        for goal in content.items if type(content) is ListTerm else (content,):
-            if type(goal) is Struct:
-                lit = _with_source(goal, sender)
-                step.events += (Event(Trigger(TriggerOp.ADD, TriggerType.ACHIEVE, lit)),)
-    elif ilf == "unachieve":
-        from agentbox.semantics.stdlib.intentions import drop_desire
-
-        drop_desire(step, content, None)
-    elif ilf == "askOne" or ilf == "askAll":
-        query, back = _named(content)
-        try:
-            if ilf == "askOne":
-                answer = solve_first(query, {}, q)
-                if answer is None:
-                    send(step, msg.sender, "untell", content, msg.msg_id)
-                else:
-                    send(
-                        step,
-                        msg.sender,
-                        "tell",
-                        _unnamed(resolve(query, answer, q), back),
-                        msg.msg_id,
-                    )
-            else:
-                every = tuple(_unnamed(resolve(query, a, q), back) for a in solve(query, {}, q))
-                send(step, msg.sender, "tell", ListTerm(every), msg.msg_id)
-        except ReasoningError as err:
-            # Jason's kqmlError plan: the question is not answered
-            step.outputs += (f"Communication error -- {err.kind}: {err.message}",)
-    elif ilf == "tellHow":
-        for plan in _plans_in(content):
-            step.plans = step.plans.add(plan)
-    elif ilf == "untellHow":
-        label = content.value if type(content) is String else getattr(content, "functor", None)
-        if isinstance(label, str):
-            step.plans = step.plans.remove(label)
-    elif ilf == "askHow":
-        trigger = trigger_in(content)
-        found: list[Term] = []
-        if trigger is not None:
-            for p in step.plans.candidates(trigger.op, trigger.type, trigger.literal):
-                if unify(p.literal, trigger.literal, {}, q) is not None:
-                    found.append(CodeTerm(p.plan))
-        send(step, msg.sender, "tellHow", ListTerm(tuple(found)), msg.msg_id)
-    elif ilf == "signal" and type(content) is Struct:
-        step.events += (
-            Event(Trigger(TriggerOp.ADD, TriggerType.BELIEF, _with_source(content, sender))),
-        )
+            if added is not None:
+                step.added += (added,)
+                step.events += (Event(Trigger(TriggerOp.ADD, TriggerType.BELIEF, added)),)
+            return
+        if ilf == "achieve":
+            lit = _with_source(content, sender)
+            step.events += (Event(Trigger(TriggerOp.ADD, TriggerType.ACHIEVE, lit)),)
+            return
+        if ilf == "signal":
+            lit = _with_source(content, sender)
+            step.events += (Event(Trigger(TriggerOp.ADD, TriggerType.BELIEF, lit)),)
+            return
+    # anything else is the goal !kqml_received(Sender, Performative, Content, MsgId), which
+    # the agent's plans handle — its own first, then the default ones (agentbox.semantics.kqml)
+    received = Struct(KQML_RECEIVED, (atom(sender), atom(ilf), content, atom(msg.msg_id)))
+    step.events += (Event(Trigger(TriggerOp.ADD, TriggerType.ACHIEVE, received)),)
 
 
-def _named(content: Term) -> tuple[Term, dict[str, Term]]:
-    """The question with each anonymous variable (``_``, ``_X``: every occurrence distinct)
-    made a named one, so that the answer binds it as Jason's does; and the renaming back, for
-    what stays unbound."""
-    if content.ground:
-        return content, {}
-    back: dict[str, Term] = {}
-    return _name_anonymous(content, back), back
+KQML_RECEIVED = "kqml_received"
 
 
-def _name_anonymous(t: Term, back: dict[str, Term]) -> Term:
-    if t.ground:
-        return t
-    if type(t) is Var:
-        if t.name[0] != "_":
-            return t
-        new = Var(f"#ask{len(back) + 1}", t.annots, t.negated, t.ns, t.loc)
-        back[new.name] = Var("_")
-        return new
-    if type(t) is Struct:
-        return Struct(
-            t.functor,
-            tuple(_name_anonymous(a, back) for a in t.args),
-            sorted_annots(_name_anonymous(a, back) for a in t.annots) if t.annots else (),
-            t.negated,
-            t.ns,
-            t.loc,
-        )
-    if type(t) is ListTerm:
-        return ListTerm(
-            tuple(_name_anonymous(i, back) for i in t.items),
-            _name_anonymous(t.tail, back) if t.tail is not None else None,
-            t.loc,
-        )
-    return t  # a formula (a & b...) keeps its anonymous variables
+def has_user_kqml_plans(step: Step) -> bool:
+    """The agent has plans of its own for ``+!kqml_received(...)`` (then, as in Jason, every
+    message goes through them)."""
+    for p in step.plans.candidates(TriggerOp.ADD, TriggerType.ACHIEVE, _KQML_EVENT):
+        if p.index < DEFAULT_PLANS_FROM:
+            return True
+    return False
 
 
-def _unnamed(t: Term, back: dict[str, Term]) -> Term:
-    if not back or t.ground:
-        return t
-    left = {n: back[n] for n in free_vars(t) if n in back}
-    return substitute(t, left) if left else t
+_KQML_EVENT = Struct(KQML_RECEIVED, (Var("S"), Var("P"), Var("C"), Var("M")))
 
 
 def _asking(intention: Intention) -> Struct | None:
@@ -309,25 +255,6 @@ def _resume_asker(
         )
         return
     _continue(step, intention, _advance(im, s))
-
-
-def _plans_in(content: Term) -> list[Plan]:
-    """The plans told by ``tellHow``: plan terms, or their text (text that is not a plan is
-    left out, as Jason's kqmlPlans only log it)."""
-    from agentbox.lang.errors import AgentSpeakSyntaxError
-    from agentbox.lang.parser import parse_plan
-
-    items = content.items if type(content) is ListTerm else (content,)
-    plans: list[Plan] = []
-    for t in items:
-        if type(t) is CodeTerm and isinstance(t.code, Plan):
-            plans.append(t.code)
-        elif type(t) is String:
-            try:
-                plans.append(parse_plan(t.value, "<tellHow>"))
-            except AgentSpeakSyntaxError:
-                continue
-    return plans
 
 
 def trigger_in(content: Term) -> Trigger | None:

@@ -39,7 +39,15 @@ from agentbox.semantics.terms import free_vars, resolve
 if TYPE_CHECKING:
     from agentbox.semantics.logic import Query
 
-__all__ = ["AgentConfig", "CompiledPlan", "LoadError", "PlanLibrary", "compile_plan", "load_agent"]
+__all__ = [
+    "AgentConfig",
+    "CompiledPlan",
+    "LoadError",
+    "PlanLibrary",
+    "compile_plan",
+    "labelled_plan",
+    "load_agent",
+]
 
 
 class LoadError(Exception):
@@ -114,6 +122,13 @@ class CompiledPlan:
 _TRUE = atom("true")
 Key = tuple[TriggerOp, TriggerType, str, int]
 
+#: Plans every agent has after its own, as Jason loads its ``kqmlPlans.asl`` at the end of each
+#: agent's plan library: relevant to events (``candidates``) but not listed in ``plans``.
+#: Filled by :mod:`agentbox.semantics.kqml`.
+DEFAULT_PLANS: dict[Key, tuple[CompiledPlan, ...]] = {}
+#: the plan index of the first default plan (they come after any agent's own)
+DEFAULT_PLANS_FROM = 1 << 40
+
 
 class PlanLibrary:
     """The plans of an agent, in order, indexed by trigger kind, functor and arity.
@@ -159,6 +174,9 @@ class PlanLibrary:
                 found = wild
             else:
                 found = tuple(sorted((*specific, *wild), key=lambda p: p.index))
+            defaults = DEFAULT_PLANS.get(key)
+            if defaults is not None:
+                found = (*found, *defaults)
             self._cache[key] = found
         return found
 
@@ -281,6 +299,39 @@ def _rule_function(name: str, arity: int, rule_functor: str) -> Callable[..., Te
     return mark_unground(call)
 
 
+def labelled_plan(plan: Plan) -> Plan:
+    """A plan from a source file as Jason's PlanLibrary.add keeps it: its label annotated
+    ``source(self)`` (unless it names a source) and ``url("file.asl")``, the file it was read
+    from (``@greet[kind(hello),source(self),url("a.asl")]``). Plans without a label are left
+    as they are (Jason names them ``p__1``, ``p__2``... with these annotations; see
+    docs/semantics.md)."""
+    if plan.label is None:
+        return plan
+    annots = list(plan.annots)
+    if not any(type(a) is Struct and a.functor == "source" and len(a.args) == 1 for a in annots):
+        annots.append(SOURCE_SELF)
+    file = plan.loc.file if plan.loc is not None else ""
+    if (
+        file
+        and not file.startswith("<")
+        and not any(type(a) is Struct and a.functor == "url" for a in annots)
+    ):
+        annots.append(Struct("url", (String(file),)))
+    new = sorted_annots(annots)
+    if new == plan.annots:
+        return plan
+    return Plan(
+        plan.trigger,
+        plan.context,
+        plan.body,
+        plan.label,
+        new,
+        plan.goal_condition,
+        plan.subplans,
+        plan.loc,
+    )
+
+
 def load_agent(
     program: Program,
     name: str | None = None,
@@ -309,7 +360,7 @@ def load_agent(
         elif isinstance(item, Goal):
             goals.append(item.literal)
         elif isinstance(item, Plan):
-            plans.append(item)
+            plans.append(labelled_plan(item))
         elif isinstance(item, Directive):
             _directive(item, functions, warnings)
     beliefs.extend(extra_beliefs)

@@ -597,12 +597,6 @@ _ADD = TriggerOp.ADD
 _BELIEF = TriggerType.BELIEF
 
 
-def _same_predicate(a: Term, b: Term) -> bool:
-    if type(a) is not Struct or type(b) is not Struct:
-        return False
-    return a.functor == b.functor and len(a.args) == len(b.args)
-
-
 def _call_names(caller: IM, q: Query) -> list[str]:
     """The caller's variables that its current goal left unbound: ``#1``, ``#2``... in the event."""
     if caller.body is None:
@@ -667,7 +661,8 @@ def sel_int(step: Step, selection: Selection) -> list[Step]:
         return [step]
     for idx, i in enumerate(step.running):
         if i.atomic:
-            step.selected = i
+            # taking it empties Jason's atomic slot: one that only held it is atomic no more
+            step.selected = i if any(im.plan.atomic for im in i.ims) else Intention(i.iid, i.ims)
             step.running = step.running[:idx] + step.running[idx + 1 :]
             step.intention = step.selected.iid
             step.fired |= SEL_INT
@@ -904,16 +899,18 @@ def _remove_belief(bb: Any, lit: Struct, s: Subst, q: Query) -> tuple[Any, Struc
 
 
 class _Loop:
-    """A ``while`` in progress: the condition's bindings from the last test, to undo."""
+    """A ``while`` in progress: the substitution from before the loop, which each test of the
+    condition starts from again and the loop ends with (Jason's ``stdlib/loop.java`` keeps it
+    as a backup unifier), so nothing an iteration binds is seen by the next one."""
 
-    __slots__ = ("bound", "stmt")
+    __slots__ = ("base", "stmt")
 
-    def __init__(self, stmt: While, bound: tuple[str, ...]) -> None:
+    def __init__(self, stmt: While, base: Subst) -> None:
         self.stmt = stmt
-        self.bound = bound
+        self.base = base
 
     def _key(self) -> tuple[object, ...]:
-        return (self.stmt, self.bound)
+        return (self.stmt, frozenset(self.base.items()))
 
     def __eq__(self, other: object) -> bool:
         return type(other) is _Loop and self._key() == other._key()
@@ -948,14 +945,19 @@ class _ForEach:
 
 
 def _exec_if(step: Step, i: Intention, im: IM, f: If) -> None:
-    """``if``: the first branch whose condition holds runs next, with its bindings."""
+    """``if``: when the condition holds its branch runs next, with its bindings; otherwise an
+    ``elif`` is the next step (Jason parses ``elif`` as an ``if`` inside the else branch, so
+    each condition costs a step: ``stdlib/if_then_else.java``, ``AS2JavaParser.jj``)."""
     q = step.query
     rest = im.body.next if im.body is not None else None
-    for cond, body in f.branches:
-        answer = solve_first(cond, im.subst, q)
-        if answer is not None:
-            _continue(step, i, im.with_body(Cont.of(body, rest), settle(im.plan, answer, q)))
-            return
+    (cond, body), *others = f.branches
+    answer = solve_first(cond, im.subst, q)
+    if answer is not None:
+        _continue(step, i, im.with_body(Cont.of(body, rest), settle(im.plan, answer, q)))
+        return
+    if others:
+        _continue(step, i, im.with_body(Cont(If(tuple(others), f.else_body, f.loc), rest)))
+        return
     if f.else_body is not None:
         _continue(step, i, im.with_body(Cont.of(f.else_body, rest)))
         return
@@ -963,22 +965,21 @@ def _exec_if(step: Step, i: Intention, im: IM, f: If) -> None:
 
 
 def _exec_while(step: Step, i: Intention, im: IM, f: While | _Loop) -> None:
-    """``while``: test the condition afresh (the previous test's bindings undone); if it holds
-    run the body then test again, otherwise go on — without the condition's bindings."""
+    """``while``: test the condition from the substitution the loop started with; if it holds
+    run the body (with the condition's bindings) then test again, otherwise go on with the
+    substitution from before the loop — as Jason's ``stdlib/loop.java``, one step per test."""
     q = step.query
     rest = im.body.next if im.body is not None else None
-    stmt = f if type(f) is While else f.stmt  # type: ignore[union-attr]
-    s = im.subst
-    if type(f) is _Loop:
-        s = {k: v for k, v in s.items() if k not in f.bound}
-    answer = solve_first(stmt.condition, s, q)
+    if type(f) is While:
+        stmt, base = f, im.subst
+    else:
+        stmt, base = f.stmt, f.base  # type: ignore[union-attr]
+    answer = solve_first(stmt.condition, base, q)
     if answer is None:
-        _continue(step, i, im.with_body(rest, s))
+        _continue(step, i, im.with_body(rest, base))
         return
-    answer = settle(im.plan, answer, q)
-    bound = tuple(sorted(k for k in answer if k not in s))
-    again = Cont(_Loop(stmt, bound), rest)
-    _continue(step, i, im.with_body(Cont.of(stmt.body, again), answer))
+    again = Cont(_Loop(stmt, base), rest)
+    _continue(step, i, im.with_body(Cont.of(stmt.body, again), settle(im.plan, answer, q)))
 
 
 def _exec_for(step: Step, i: Intention, im: IM, f: For | _ForEach) -> None:
@@ -1016,6 +1017,23 @@ def _error_annots(kind: str, message: str, code: Term | None, loc: Any) -> tuple
         Struct("code_src", (String(loc.file) if loc is not None else NO_CODE,)),
         Struct("code_line", (Number(loc.line) if loc is not None else NO_CODE,)),
     )
+
+
+def _with_given_annots(
+    annots: tuple[Term, ...], extra: tuple[Term, ...], own: tuple[Term, ...]
+) -> tuple[Term, ...]:
+    """The annotations of an exception (``.fail``'s arguments) with the default ones, as
+    Jason's setDefaultFailureAnnots: ``error`` and ``error_msg`` are always added, ``code``,
+    ``code_src`` and ``code_line`` only when neither these annotations nor the goal's
+    literal already have one of that name."""
+    given = {a.functor for a in (*extra, *own) if type(a) is Struct}
+    defaults = ("code", "code_src", "code_line")
+    kept = (
+        a
+        for a in annots
+        if type(a) is not Struct or a.functor not in defaults or a.functor not in given
+    )
+    return (*kept, *extra)
 
 
 def _find_event_for_failure(
@@ -1074,11 +1092,12 @@ def generate_goal_deletion(
     message: str,
     formula: Any = None,
     extra: tuple[Term, ...] = (),
+    annotate: bool = True,
 ) -> None:
     """Goal failure: the goal of the failing plan (or the nearest below it that has one) gets a
     ``-!g`` event with ``error``, ``error_msg``, ``code``, ``code_src`` and ``code_line``
-    annotations; without such a plan the whole intention is dropped (Jason warns "No failure
-    event was generated")."""
+    annotations (none when not ``annotate``: ``.fail_goal``); without such a plan the whole
+    intention is dropped (Jason warns "No failure event was generated")."""
     im = i.top
     found = _find_event_for_failure(step, i, im.trigger)
     ended = _fork_failure(step, i, found[2] if found is not None else None)
@@ -1101,10 +1120,9 @@ def generate_goal_deletion(
         return
     fail, intention, _ = found
     lit = fail.literal
-    annots = _error_annots(kind, message, code, loc)
-    if extra:  # given annotations replace the default ones of the same name (Jason's fail.java)
-        given = {a.functor for a in extra if type(a) is Struct}
-        annots = (*(a for a in annots if a.functor not in given), *extra)  # type: ignore[attr-defined]
+    annots = _error_annots(kind, message, code, loc) if annotate else ()
+    if extra and type(lit) is Struct:
+        annots = _with_given_annots(annots, extra, lit.annots)
     if type(lit) is Struct:
         lit = lit.with_annots(sorted_annots((*lit.annots, *annots)))
     step.failures += (Failure(kind, shown, where, _trigger_text(im.trigger), False),)
@@ -1171,7 +1189,8 @@ def clr_int(step: Step, i: Intention) -> Intention | None:
         return None
     if not cleared:
         return i
-    return Intention(i.iid, tuple(ims))
+    # an intention that was atomic keeps the atomic slot until SelInt next takes it (Jason)
+    return Intention(i.iid, tuple(ims), i.atomic)
 
 
 def _unwind_failure(ims: list[IM], fail: Trigger, q: Query) -> None:
@@ -1224,13 +1243,3 @@ def _join_values(caller: IM, callee: IM | None, q: Query) -> Subst:
         s[name] = value
         changed = True
     return s if changed else caller.subst
-
-
-# ---- used by the internal actions ---------------------------------------------------------------
-
-
-def list_items(t: Term) -> tuple[Term, ...] | None:
-    """The items of a proper list, or None."""
-    if type(t) is ListTerm and t.tail is None:
-        return t.items
-    return None

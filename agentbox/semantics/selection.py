@@ -22,7 +22,8 @@ The order is the belief ``behaviour_priority([...])`` when the agent has one, el
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from agentbox.lang.ast import CodeTerm, ListTerm, Rule, Struct, Trigger
@@ -35,11 +36,16 @@ if TYPE_CHECKING:
 
 __all__ = [
     "DEFAULT_PRIORITY",
+    "SELECTIONS",
     "AllChoices",
     "JasonSelection",
+    "NamedSelection",
     "PrioritySelection",
     "Selection",
     "category_of",
+    "register_selection",
+    "selection_named",
+    "selections_help",
 ]
 
 DEFAULT_PRIORITY: tuple[str, ...] = ("safety", "health", "map", "mission", "navigation", "movement")
@@ -277,17 +283,45 @@ class AllChoices(Selection):
         return f"AllChoices({self.base!r}, events={self.events}, options={self.options}, intentions={self.intentions})"
 
 
-SELECTIONS = ("jason", "priority", "authors")
+@dataclass(frozen=True)
+class NamedSelection:
+    """A selection users can name (``--selection``, trace files): how to make one, and what it
+    is."""
+
+    name: str
+    make: Callable[[], Selection]
+    doc: str
+
+
+# the named selections, in the order the CLI lists them
+SELECTIONS: dict[str, NamedSelection] = {}
+
+
+def register_selection(name: str, make: Callable[[], Selection], doc: str) -> None:
+    """Offer a selection under ``name`` (to :func:`selection_named` and the CLI's
+    ``--selection``)."""
+    SELECTIONS[name] = NamedSelection(name, make, doc)
+
+
+register_selection("jason", JasonSelection, "Jason's defaults")
+register_selection("priority", PrioritySelection, "Agent in a Box, by trigger")
+register_selection(
+    "authors",
+    lambda: PrioritySelection(functor_only=True),
+    "Agent in a Box as the authors' code matches categories, by functor only",
+)
 
 
 def selection_named(name: str | None) -> Selection | None:
-    """The selection a user names (``jason``, ``priority``, ``authors``); None for None."""
+    """The selection a user names (a key of ``SELECTIONS``); None for None."""
     if name is None:
         return None
-    if name == "priority":
-        return PrioritySelection()
-    if name == "authors":
-        return PrioritySelection(functor_only=True)
-    if name == "jason":
-        return JasonSelection()
-    raise ValueError(f"unknown selection {name!r} (choose one of {', '.join(SELECTIONS)})")
+    entry = SELECTIONS.get(name)
+    if entry is None:
+        raise ValueError(f"unknown selection {name!r} (choose one of {', '.join(SELECTIONS)})")
+    return entry.make()
+
+
+def selections_help() -> str:
+    """The named selections, each with what it is: ``jason (Jason's defaults), ...``."""
+    return ", ".join(f"{e.name} ({e.doc})" for e in SELECTIONS.values())

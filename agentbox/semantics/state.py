@@ -151,18 +151,25 @@ def _same_plan(a: CompiledPlan, b: CompiledPlan) -> bool:
 
 
 class Intention:
-    """A stack of intended means (``ims[-1]`` on top), with a small identifying number."""
+    """A stack of intended means (``ims[-1]`` on top), with a small identifying number.
+
+    ``atomic``: some plan of the stack is ``[atomic]`` — or, with ``held``, the intention has
+    just finished its atomic plans and keeps the atomic slot until it is next selected, as in
+    Jason (Circumstance.AI is set when an atomic intention goes back to the queue, before ClrInt
+    pops its finished plans, and emptied only when SelInt takes it).
+    """
 
     __slots__ = ("_hash", "atomic", "iid", "ims")
 
-    def __init__(self, iid: int, ims: tuple[IM, ...]) -> None:
+    def __init__(self, iid: int, ims: tuple[IM, ...], held: bool = False) -> None:
         self.iid = iid
         self.ims = ims
-        atomic = False
-        for im in ims:
-            if im.plan.atomic:
-                atomic = True
-                break
+        atomic = held
+        if not atomic:
+            for im in ims:
+                if im.plan.atomic:
+                    atomic = True
+                    break
         self.atomic = atomic
         self._hash: int | None = None
 
@@ -178,7 +185,10 @@ class Intention:
 
     def __eq__(self, other: object) -> bool:
         return self is other or (
-            type(other) is Intention and self.iid == other.iid and self.ims == other.ims
+            type(other) is Intention
+            and self.iid == other.iid
+            and self.atomic == other.atomic
+            and self.ims == other.ims
         )
 
     def __hash__(self) -> int:

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-from agentbox.lang.ast import Struct, Term, Trigger
+from agentbox.lang.ast import Struct, Trigger
 from agentbox.semantics.beliefs import BeliefBase
 from agentbox.semantics.state import AgentState, Event, Intention, Message, PendingAction, Waiting
 
@@ -239,8 +239,7 @@ class Step:
         s.msg_seq = state.msg_seq
         s.stopped = state.stopped
         s.heap = state.heap
-        cfg = state.config
-        s.query = Query(state.beliefs, cfg.query_actions, cfg.functions, cfg.max_depth)
+        s.query = Query.of(state.beliefs, state.config)
         s.query.step = s
         s.fired = 0
         s.event = None
@@ -273,9 +272,7 @@ class Step:
             setattr(c, name, v)
         from agentbox.semantics.logic import Query
 
-        c.query = Query(
-            self.beliefs, self.config.query_actions, self.config.functions, self.config.max_depth
-        )
+        c.query = Query.of(self.beliefs, self.config)
         c.query.step = c
         return c
 
@@ -352,9 +349,3 @@ class Step:
             self.failures,
             self.stopped,
         )
-
-
-def describe(t: Term) -> str:
-    from agentbox.lang.printer import format_term
-
-    return format_term(t)

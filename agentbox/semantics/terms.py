@@ -37,7 +37,8 @@ from agentbox.lang.ast import (
     UnaryMinus,
     Var,
 )
-from agentbox.lang.order import sorted_annots
+from agentbox.lang.order import order_key, sorted_annots
+from agentbox.lang.tails import join_annots, split_tail
 from agentbox.semantics.errors import ReasoningError
 
 __all__ = [
@@ -140,16 +141,18 @@ def resolve(t: Term, s: Subst, ev: Evaluator | None = None) -> Term:
             annots = st.annots
         else:
             args = tuple(resolve(a, s, ev) for a in st.args)
-            annots = sorted_annots(resolve(a, s, ev) for a in st.annots) if st.annots else ()
+            annots = _resolve_annots(st.annots, s, ev) if st.annots else ()
         ns = st.ns
         if ns is not None and not ns.ground:
             ns = resolve(ns, s, ev)
         if ev is not None and "." in st.functor and not annots:
             f = ev.function(st.functor, len(args))
-            if f is not None and (
-                all(a.ground for a in args) or ev.takes_unground(st.functor, len(args))
-            ):
-                return f(args)
+            if f is not None:
+                if all(a.ground for a in args) or ev.takes_unground(st.functor, len(args)):
+                    return f(args)
+                # Jason's ArithFunctionTerm.capply: a function it cannot evaluate yet stays
+                # as written (``.length(R)`` with ``R = [p(X)]`` prints ``.length(R)``)
+                return t
         return Struct(st.functor, args, annots, st.negated, ns, st.loc)
     if tt is ListTerm:
         lt: ListTerm = t  # type: ignore[assignment]
@@ -184,6 +187,15 @@ def resolve(t: Term, s: Subst, ev: Evaluator | None = None) -> Term:
     return t
 
 
+def _resolve_annots(annots: tuple[Term, ...], s: Subst, ev: Evaluator | None) -> tuple[Term, ...]:
+    """Resolved annotations, a tail bound to a list spliced in (``[a|R]``, ``R = [b]``)."""
+    items, tail = split_tail(annots)
+    resolved = [resolve(a, s, ev) for a in items]
+    if tail is None:
+        return sorted_annots(resolved)
+    return join_annots(resolved, resolve(tail, s, ev))
+
+
 def _numeric(t: Term) -> bool:
     return type(t) is Number
 
@@ -205,6 +217,9 @@ def arith_value(t: Term, s: Subst, ev: Evaluator | None = None) -> int | float:
 
 
 def _arith(op: ArithOp, x: int | float, y: int | float) -> int | float:
+    """``x op y`` as Jason's ``ArithExpr`` computes it on Java doubles. Integer operands give
+    the exact integer result, which :class:`Number` rounds to a double when it is beyond 2**53
+    (the same value the double operation gives, both being correctly rounded)."""
     try:
         if op is ArithOp.ADD:
             return x + y
@@ -214,30 +229,64 @@ def _arith(op: ArithOp, x: int | float, y: int | float) -> int | float:
             return x * y
         if op is ArithOp.DIV:
             if y == 0:  # Java doubles: 1/0 is Infinity, 0/0 is NaN
-                return math.nan if x == 0 else math.copysign(math.inf, x) * math.copysign(1, y)
+                if x == 0 or x != x:
+                    return math.nan
+                return math.copysign(math.inf, x) * math.copysign(1, y)
             if type(x) is int and type(y) is int and x % y == 0:
                 return x // y
             return x / y
-        if op is ArithOp.INTDIV:
-            a, b = int(x), int(y)
+        if op is ArithOp.INTDIV:  # (int) x / (int) y: Java ints, truncated toward zero
+            a, b = _java_int(x), _java_int(y)
             if b == 0:
-                raise ReasoningError("arithmetic_error", "integer division by zero (div)")
+                raise ReasoningError("arithmetic_error", "/ by zero (div)")
             q = abs(a) // abs(b)
-            return q if (a >= 0) == (b >= 0) else -q
-        if op is ArithOp.MOD:
-            a, b = int(x), int(y)
-            if b == 0:
-                raise ReasoningError("arithmetic_error", "integer division by zero (mod)")
-            return int(math.fmod(a, b))
-        # POW
-        if type(x) is int and type(y) is int and y >= 0:
-            exact: int = x**y
-            return exact
-        return float(x) ** y
+            q = q if (a >= 0) == (b >= 0) else -q
+            return -(1 << 31) if q == 1 << 31 else q
+        if op is ArithOp.MOD:  # Java's % on doubles: the sign of x, NaN for y = 0
+            if type(x) is int and type(y) is int:
+                if y == 0:
+                    return math.nan
+                r = abs(x) % abs(y)
+                return -r if x < 0 else r
+            return math.fmod(x, y)
+        return _pow(x, y)
+    except OverflowError:  # only a float product or quotient: Java's result is infinite
+        return math.copysign(math.inf, x) * math.copysign(1, y)
+    except ValueError:  # fmod of an infinity or by zero
+        return math.nan
+
+
+def _java_int(x: int | float) -> int:
+    """Java's ``(int) x``: truncated toward zero, clamped to 32 bits, 0 for NaN."""
+    if x != x:
+        return 0
+    if x >= 2147483647:
+        return 2147483647
+    if x <= -2147483648:
+        return -2147483648
+    return int(x)
+
+
+def _pow(x: int | float, y: int | float) -> int | float:
+    """Java's ``Math.pow``: exact for integers while the result is within reach of a double,
+    NaN where Python's ``math.pow`` reports a domain error, signed infinity on overflow."""
+    if (
+        type(x) is int
+        and type(y) is int
+        and y >= 0
+        and (-1 <= x <= 1 or y * x.bit_length() <= 1100)
+    ):
+        exact: int = x**y
+        return exact
+    odd = float(y).is_integer() and abs(y) < 2**53 and int(y) % 2 == 1
+    try:
+        return math.pow(x, y)
     except OverflowError:
-        return math.inf
-    except (ValueError, ZeroDivisionError) as e:
-        raise ReasoningError("arithmetic_error", str(e)) from None
+        return -math.inf if x < 0 and odd else math.inf
+    except ValueError:
+        if x == 0 and y < 0:  # 0 ** -1: infinite, negative for -0.0 and an odd power
+            return -math.inf if odd and math.copysign(1, x) < 0 else math.inf
+        return math.nan
 
 
 # ---- unification ------------------------------------------------------------------------------
@@ -258,10 +307,14 @@ def unify(a: Term, b: Term, s: Subst, ev: Evaluator | None = None) -> Subst | No
 def _unify(a: Term, b: Term, s: Subst, ev: Evaluator | None) -> bool:
     ta = type(a)
     if ta is Var:
+        if a.annots:  # type: ignore[attr-defined]
+            return _unify_annotated(a, b, s, ev)
         a = deref(a, s)
         ta = type(a)
     tb = type(b)
     if tb is Var:
+        if b.annots:  # type: ignore[attr-defined]
+            return _unify_annotated(a, b, s, ev)
         b = deref(b, s)
         tb = type(b)
     if a is b:
@@ -406,17 +459,106 @@ def _occurs_ok(name: str, t: Term, s: Subst) -> bool:
 def _subset_annots(
     mine: tuple[Term, ...], theirs: tuple[Term, ...], s: Subst, ev: Evaluator | None
 ) -> bool:
-    """Each of ``mine`` unifies with some of ``theirs`` (the first that does, as Jason)."""
-    for m in mine:
-        for t in theirs:
-            trial = dict(s)
-            if _unify(m, t, trial, ev):
-                s.clear()
-                s.update(trial)
+    """Jason's subset rule (``Pred.hasSubsetAnnot``): each of ``mine`` unifies with one of
+    ``theirs``, each of theirs used once, walking both sorted lists together; what is left of
+    theirs goes to my tail (``[a|R]``), and what theirs lacks to their tail. As in Jason a
+    failed trial is not undone (``unifiesNoUndo``)."""
+    items, my_tail = split_tail(mine)
+    rest, their_tail = split_tail(theirs)
+    if not items and my_tail is None:
+        return True
+    if not rest and their_tail is None:  # the special case of a[|T] = a
+        return not items and _unify(my_tail, _NIL, s, ev)  # type: ignore[arg-type]
+    if my_tail is not None:
+        my_tail = deref(my_tail, s)
+        if type(my_tail) is ListTerm:  # a tail already bound: its items are mine too
+            items = (*items, *my_tail.items)
+            my_tail = my_tail.tail
+    mine_items = [resolve(a, s, ev) for a in items]
+    pending = list(rest)  # theirs not yet used
+    their_vars = iter([t for t in rest if type(t) is Var])
+    added: list[Term] = []  # mine that went to their tail
+    nxt = 0  # the iterator over ``pending``: index of the next one, and the current one
+    current: Term | None = None
+    reset = False
+    for annot in mine_items:
+        if type(annot) is Var and not reset:  # my variables search theirs from the start
+            reset = True
+            nxt, current = 0, None
+        ok = False
+        while True:
+            if current is not None and _unify(annot, current, s, ev):
+                ok = True
+                nxt -= 1
+                del pending[nxt]
+                current = pending[nxt] if nxt < len(pending) else None
+                nxt += 1
                 break
-        else:
+            if current is not None and order_key(current) > order_key(annot):
+                v = next(their_vars, None)  # perhaps one of their variables takes it
+                if v is not None and _unify(annot, v, s, ev):
+                    ok = True
+                break
+            if nxt < len(pending):
+                current = pending[nxt]
+                nxt += 1
+            else:
+                break
+        if not ok and their_tail is not None:
+            added.append(annot)
+            ok = True
+        if not ok:
             return False
+    if added:
+        assert their_tail is not None
+        bound = deref(their_tail, s)
+        if type(bound) is Var:
+            _unify(bound, ListTerm(tuple(added)), s, ev)
+        elif type(bound) is ListTerm and type(their_tail) is Var:
+            s[their_tail.name] = ListTerm((*bound.items, *added), bound.tail)
+    if my_tail is not None:
+        _unify(my_tail, ListTerm(tuple(pending), their_tail), s, ev)
     return True
+
+
+def _unify_annotated(a: Term, b: Term, s: Subst, ev: Evaluator | None) -> bool:
+    """Unification where a side is a variable with annotations (``Unifier.unifiesNoUndo``):
+    between literals, the first's annotations must be a subset of the second's, then the
+    variable takes the other side without its annotations (``G[error(E)]`` with
+    ``g(1)[error(x),source(self)]`` binds ``G = g(1)``; the rest is the tail's)."""
+    ta, tb = type(a), type(b)
+    a_var = ta is Var and bool(a.annots)  # type: ignore[attr-defined]
+    b_var = tb is Var and bool(b.annots)  # type: ignore[attr-defined]
+    preds = (ta is Var or ta is Struct) and (tb is Var or tb is Struct)
+    if preds and not _subset_annots(a.annots, b.annots, s, ev):  # type: ignore[attr-defined]
+        return False
+    x = _plain_var(a) if a_var else a
+    y = _plain_var(b) if b_var else b
+    if not _unify(x, y, s, ev):
+        return False
+    if preds:
+        for side, annotated in ((a, a_var), (b, b_var)):
+            if annotated:
+                _strip_annots(side.name, s)  # type: ignore[attr-defined]
+    return True
+
+
+def _plain_var(v: Term) -> Term:
+    """An annotated variable as a term to unify (as Jason's unifyTerms sees it): its value
+    when bound, else the bare variable."""
+    return Var(v.name)  # type: ignore[attr-defined]
+
+
+def _strip_annots(name: str, s: Subst) -> None:
+    """Rebind the last variable of ``name``'s chain to its value without annotations."""
+    value = s.get(name)
+    while type(value) is Var:
+        nxt = s.get(value.name)
+        if nxt is None:
+            return
+        name, value = value.name, nxt
+    if type(value) is Struct and value.annots:
+        s[name] = value.with_annots(())
 
 
 def _unify_lists(a: ListTerm, b: ListTerm, s: Subst, ev: Evaluator | None) -> bool:

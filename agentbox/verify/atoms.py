@@ -1,6 +1,12 @@
 """The atoms of properties: what a formula may say about the agent's mind, its last step and
 the world.
 
+``ATOMS`` is the one table of them: each :class:`Atom` has its name, its parameters, the feature
+of the last step it reads (``FEATURES``; None: it reads the state) and what it means. The
+property parser checks atoms' arities with it, :func:`evaluator` builds their tests from it and
+the atom tables of ``docs/properties.md`` are :func:`atoms_markdown` (a test keeps them equal).
+A new atom is one entry here (and its test).
+
 Arguments are AgentSpeak terms matched by unification, so variables stand for anything
 (``believes(mission(_, _))``, ``did(move(D))``); each atom is matched on its own, so a variable
 does not carry from one atom to another.
@@ -8,189 +14,67 @@ does not carry from one atom to another.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
+from operator import attrgetter
+from typing import Any
 
-from agentbox.lang.ast import CodeTerm, Term, TriggerType
+from agentbox.lang.ast import CodeTerm, Term, Trigger, TriggerType
 from agentbox.lang.errors import AgentSpeakSyntaxError
 from agentbox.lang.parser import parse_term
 from agentbox.semantics.logic import Query, solve_first
 from agentbox.semantics.state import AgentState
 from agentbox.semantics.terms import unify
-from agentbox.verify.system import AgentSystem, State
+from agentbox.verify.states import FEATURES, State
+from agentbox.verify.syntax import split_call
+from agentbox.verify.world import CheckingModel
 from checker import UnknownAtom
 
-__all__ = ["ATOMS", "evaluator", "features", "split_atom"]
+__all__ = [
+    "ATOMS",
+    "Atom",
+    "Predicate",
+    "arity_error",
+    "atoms_markdown",
+    "evaluator",
+    "features",
+    "split_atom",
+]
 
 Predicate = Callable[[State], bool]
+CategoryOf = Callable[[Trigger], "str | None"]
 
-# name -> (what it means, the feature of the last step it needs or None)
-ATOMS: dict[str, tuple[str, str | None]] = {
-    "believes": ("believes(L): L is a logical consequence of the beliefs (and rules)", None),
-    "desires": ("desires(G): an event +!G is pending or an intention is for G", None),
-    "intends": ("intends(G): an intention is for G (a plan for +!G is in it)", None),
-    "event": ("event(T): an event unifying the trigger T (+b, -b, +!g...) is pending", None),
-    "active": ("active(C): an event or an intention of category C is there", None),
-    "did": ("did(A): the last step issued the action A", "actions"),
-    "selected": ("selected(Label): the last step chose the plan labelled Label", "plan"),
-    "category": ("category(C): the event handled in the last step is of category C", "category"),
-    "began": (
-        "began(C): an event or intention of category C was there when the last step began",
-        "began",
-    ),
-    "acted": ("acted(C): a plan of category C issued an action in the last step", "acted"),
-    "added": ("added(L): the last step added a belief unifying L", "beliefs"),
-    "removed": ("removed(L): the last step removed a belief unifying L", "beliefs"),
-    "default_over_specific": (
-        "default_over_specific: the last step chose a plan without a context while one with a context applied",
-        "options",
-    ),
-    "dropped": (
-        "dropped: the last step dropped an intention on a failure no plan handled",
-        "failures",
-    ),
-}
+# how an atom's argument is read: an AgentSpeak term, a name (a category, a plan label) or a
+# trigger (+b, -b, +!g...)
+TERM, NAME, TRIGGER = "term", "name", "trigger"
 
 
-def split_atom(text: str) -> tuple[str, list[str]]:
-    """``name(a, f(b, c))`` into ``name`` and its top-level argument texts."""
-    text = text.strip()
-    if "(" not in text:
-        return text, []
-    if not text.endswith(")"):
-        raise UnknownAtom(text, "an atom is a name, optionally with arguments in parentheses")
-    name, _, inner = text.partition("(")
-    inner = inner[:-1]
-    args: list[str] = []
-    depth = 0
-    quoted = False
-    current = ""
-    for ch in inner:
-        if quoted:
-            current += ch
-            if ch == '"':
-                quoted = False
-            continue
-        if ch == '"':
-            quoted = True
-        elif ch in "([{":
-            depth += 1
-        elif ch in ")]}":
-            depth -= 1
-        elif ch == "," and depth == 0:
-            args.append(current.strip())
-            current = ""
-            continue
-        current += ch
-    if current.strip() or args:
-        args.append(current.strip())
-    return name.strip(), args
+@dataclass(frozen=True)
+class Atom:
+    """One atom of the property language."""
 
+    name: str
+    params: tuple[str, ...]  # the parameters as the docs write them ("L", "C"...)
+    kind: str  # how the argument is read: TERM, NAME or TRIGGER ("" for none)
+    feature: str | None  # the feature of the last step it reads (None: it reads the state)
+    doc: str  # what makes it true (Markdown)
+    test: Callable[[Any, CategoryOf], Predicate]  # the test, given the argument as read
 
-def features(atoms: list[str]) -> set[str]:
-    """What the last-step summary must record for these atoms."""
-    out = set()
-    for a in atoms:
-        name, _ = split_atom(a)
-        entry = ATOMS.get(name)
-        if entry is not None and entry[1] is not None:
-            out.add(entry[1])
-    return out
+    @property
+    def arity(self) -> int:
+        return len(self.params)
 
+    @property
+    def signature(self) -> str:
+        return f"{self.name}({', '.join(self.params)})" if self.params else self.name
 
-def evaluator(system: AgentSystem, atom: str) -> Predicate:
-    """The test of a state for ``atom`` (raises :class:`checker.UnknownAtom`)."""
-    name, args = split_atom(atom)
-    entry = ATOMS.get(name)
-    if entry is None:
-        return _world(system, atom, name, args)
-    feature = entry[1]
-    if feature is not None and feature not in system.record:
-        raise UnknownAtom(atom, f"the system was built without recording {feature}")
-    arity = 0 if name in ("default_over_specific", "dropped") else 1
-    if len(args) != arity:
-        raise UnknownAtom(
-            atom, f"{ATOMS[name][0]} (it takes {arity} argument{'s' if arity != 1 else ''})"
-        )
-    if arity == 0:
-        return (
-            (lambda s: s.last.default_over_specific)
-            if name == "default_over_specific"
-            else (lambda s: s.last.dropped)
-        )
-    arg = args[0]
-    if name in ("active", "category", "began", "acted", "selected"):
-        word = arg.strip()
-        if not word.replace("_", "a").isalnum():
-            raise UnknownAtom(atom, f"{name} takes a name, not {word!r}")
-        return _named(system, name, word)
-    if name == "event":
-        return _event(atom, arg)
-    term = _term(atom, arg)
-    if name == "believes":
-        return lambda s: solve_first(term, {}, _query(s.agent)) is not None
-    if name == "desires":
-        return lambda s: _desires(s.agent, term)
-    if name == "intends":
-        return lambda s: _intends(s.agent, term)
-    if name == "did":
-        return lambda s: any(unify(term, a, {}) is not None for a in s.last.actions)
-    if name == "added":
-        return lambda s: any(unify(term, b, {}) is not None for b in s.last.added)
-    return lambda s: any(unify(term, b, {}) is not None for b in s.last.removed)
-
-
-def _term(atom: str, text: str) -> Term:
-    try:
-        return parse_term(text)
-    except AgentSpeakSyntaxError as e:
-        raise UnknownAtom(atom, f"{text!r} is not an AgentSpeak term: {e.message}") from None
+    def meaning(self) -> str:
+        """``name(P): what it means`` in plain text (for error messages)."""
+        return f"{self.signature}: {self.doc.replace('`', '')}"
 
 
 def _query(agent: AgentState) -> Query:
-    cfg = agent.config
-    return Query(agent.beliefs, cfg.query_actions, cfg.functions, cfg.max_depth)
-
-
-def _named(system: AgentSystem, name: str, word: str) -> Predicate:
-    if name == "selected":
-        return lambda s: s.last.plan == word
-    if name == "category":
-        return lambda s: s.last.category == word
-    if name == "began":
-        return lambda s: word in s.last.began
-    if name == "acted":
-        return lambda s: word in s.last.acted
-    cat = system.categories.of
-
-    def active(s: State) -> bool:
-        a = s.agent
-        if any(cat(e.trigger) == word for e in a.events):
-            return True
-        return any(cat(im.trigger) == word for i in a.intentions() for im in i.ims)
-
-    return active
-
-
-def _event(atom: str, text: str) -> Predicate:
-    trigger = None
-    try:
-        code = parse_term("{" + text + "}")
-        if type(code) is CodeTerm:
-            trigger = code.as_trigger()
-    except AgentSpeakSyntaxError:
-        pass
-    if trigger is None:
-        raise UnknownAtom(atom, f"event takes a trigger such as +b, -b or +!g, not {text!r}")
-    t = trigger
-
-    def pending(s: State) -> bool:
-        for e in s.agent.events:
-            et = e.trigger
-            if et.op is t.op and et.type is t.type and unify(t.literal, et.literal, {}) is not None:
-                return True
-        return False
-
-    return pending
+    return Query.of(agent.beliefs, agent.config)
 
 
 def _goals(agent: AgentState) -> list[Term]:
@@ -218,16 +102,252 @@ def _desires(agent: AgentState, goal: Term) -> bool:
     return _intends(agent, goal)
 
 
-def _world(system: AgentSystem, atom: str, name: str, args: list[str]) -> Predicate:
-    test = system.model.proposition(name, tuple(args))
+def _believes(term: Term, _cat: CategoryOf) -> Predicate:
+    return lambda s: solve_first(term, {}, _query(s.agent)) is not None
+
+
+def _pending(t: Trigger, _cat: CategoryOf) -> Predicate:
+    def pending(s: State) -> bool:
+        for e in s.agent.events:
+            et = e.trigger
+            if et.op is t.op and et.type is t.type and unify(t.literal, et.literal, {}) is not None:
+                return True
+        return False
+
+    return pending
+
+
+def _active(word: str, cat: CategoryOf) -> Predicate:
+    def active(s: State) -> bool:
+        a = s.agent
+        if any(cat(e.trigger) == word for e in a.events):
+            return True
+        return any(cat(im.trigger) == word for i in a.intentions() for im in i.ims)
+
+    return active
+
+
+def _unifies_one(field: str) -> Callable[[Term, CategoryOf], Predicate]:
+    """True when the term unifies one of the last step's ``field`` (actions, beliefs)."""
+
+    get = attrgetter(field)
+
+    def test(term: Term, _cat: CategoryOf) -> Predicate:
+        return lambda s: any(unify(term, x, {}) is not None for x in get(s.last))
+
+    return test
+
+
+_TABLE: tuple[Atom, ...] = (
+    # about the agent's mind, in the state
+    Atom(
+        "believes",
+        ("L",),
+        TERM,
+        None,
+        "`L` is a logical consequence of the beliefs and rules (as a plan context)",
+        _believes,
+    ),
+    Atom(
+        "desires",
+        ("G",),
+        TERM,
+        None,
+        "an event `+!G` is pending or an intention is for `G` (Jason's `.desire`)",
+        lambda g, _c: lambda s: _desires(s.agent, g),
+    ),
+    Atom(
+        "intends",
+        ("G",),
+        TERM,
+        None,
+        "an intention has a plan for `+!G` (Jason's `.intend`)",
+        lambda g, _c: lambda s: _intends(s.agent, g),
+    ),
+    Atom(
+        "event",
+        ("T",),
+        TRIGGER,
+        None,
+        "an event unifying the trigger `T` is pending: `event(+!navigate(_))`, "
+        "`event(+pedestrian(_))`",
+        _pending,
+    ),
+    Atom(
+        "active",
+        ("C",),
+        NAME,
+        None,
+        "an event or an intention of behaviour category `C` is there",
+        _active,
+    ),
+    # about the last step (the transition into the state)
+    Atom("did", ("A",), TERM, "actions", "the step issued the action `A`", _unifies_one("actions")),
+    Atom(
+        "selected",
+        ("Label",),
+        NAME,
+        "plan",
+        "the step chose the plan labelled `Label` (`@updateMap`...)",
+        lambda w, _c: lambda s: s.last.plan == w,
+    ),
+    Atom(
+        "category",
+        ("C",),
+        NAME,
+        "category",
+        "the event the step chose a plan for is of category `C`",
+        lambda w, _c: lambda s: s.last.category == w,
+    ),
+    Atom(
+        "began",
+        ("C",),
+        NAME,
+        "began",
+        "an event or an intention of category `C` was there when the step began (after its "
+        "perception)",
+        lambda w, _c: lambda s: w in s.last.began,
+    ),
+    Atom(
+        "acted",
+        ("C",),
+        NAME,
+        "acted",
+        "a plan of category `C` issued an action in the step (the plan on top of the acting "
+        "intention)",
+        lambda w, _c: lambda s: w in s.last.acted,
+    ),
+    Atom(
+        "added",
+        ("L",),
+        TERM,
+        "beliefs",
+        "the step added a belief unifying `L`",
+        _unifies_one("added"),
+    ),
+    Atom(
+        "removed",
+        ("L",),
+        TERM,
+        "beliefs",
+        "the step removed a belief unifying `L`",
+        _unifies_one("removed"),
+    ),
+    Atom(
+        "default_over_specific",
+        (),
+        "",
+        "options",
+        "the step chose a plan without a context while a plan with one applied",
+        lambda _w, _c: lambda s: s.last.default_over_specific,
+    ),
+    Atom(
+        "dropped",
+        (),
+        "",
+        "failures",
+        "the step dropped an intention on a failure no `-!g` plan handled",
+        lambda _w, _c: lambda s: s.last.dropped,
+    ),
+)
+
+ATOMS: dict[str, Atom] = {a.name: a for a in _TABLE}
+assert all(a.feature is None or a.feature in FEATURES for a in _TABLE)
+
+
+def split_atom(text: str) -> tuple[str, list[str]]:
+    """``name(a, f(b, c))`` into ``name`` and its top-level argument texts."""
+    try:
+        return split_call(text)
+    except ValueError as e:
+        raise UnknownAtom(text.strip(), str(e)) from None
+
+
+def arity_error(atom: Atom) -> str:
+    """The message for ``atom`` given the wrong number of arguments."""
+    n = atom.arity
+    return f"{atom.meaning()} (it takes {n} argument{'s' if n != 1 else ''})"
+
+
+def features(atoms: Iterable[str]) -> set[str]:
+    """What the last-step summary must record for these atoms."""
+    out = set()
+    for a in atoms:
+        name, _ = split_atom(a)
+        entry = ATOMS.get(name)
+        if entry is not None and entry.feature is not None:
+            out.add(entry.feature)
+    return out
+
+
+def evaluator(
+    atom: str, record: frozenset[str], model: CheckingModel, category: CategoryOf
+) -> Predicate:
+    """The test of a state for ``atom``, in a system that records the features ``record``,
+    with the world's propositions of ``model`` and the behaviour category of a trigger
+    ``category`` (raises :class:`checker.UnknownAtom`)."""
+    name, args = split_atom(atom)
+    entry = ATOMS.get(name)
+    if entry is None:
+        return _world(model, atom, name, args)
+    if entry.feature is not None and entry.feature not in record:
+        raise UnknownAtom(atom, f"the system was built without recording {entry.feature}")
+    if len(args) != entry.arity:
+        raise UnknownAtom(atom, arity_error(entry))
+    value: object = None
+    if entry.kind == NAME:
+        word = args[0].strip()
+        if not word.replace("_", "a").isalnum():
+            raise UnknownAtom(atom, f"{name} takes a name, not {word!r}")
+        value = word
+    elif entry.kind == TRIGGER:
+        value = _trigger(atom, args[0])
+    elif entry.kind == TERM:
+        value = _term(atom, args[0])
+    return entry.test(value, category)
+
+
+def _term(atom: str, text: str) -> Term:
+    try:
+        return parse_term(text)
+    except AgentSpeakSyntaxError as e:
+        raise UnknownAtom(atom, f"{text!r} is not an AgentSpeak term: {e.message}") from None
+
+
+def _trigger(atom: str, text: str) -> Trigger:
+    trigger = None
+    try:
+        code = parse_term("{" + text + "}")
+        if type(code) is CodeTerm:
+            trigger = code.as_trigger()
+    except AgentSpeakSyntaxError:
+        pass
+    if trigger is None:
+        raise UnknownAtom(atom, f"event takes a trigger such as +b, -b or +!g, not {text!r}")
+    return trigger
+
+
+def _world(model: CheckingModel, atom: str, name: str, args: list[str]) -> Predicate:
+    test = model.proposition(name, tuple(args))
     if test is None:
-        known = ", ".join([*ATOMS, *system.model.propositions()])
+        known = ", ".join([*ATOMS, *model.propositions()])
         raise UnknownAtom(atom, f"the atoms are: {known}")
     return lambda s: bool(test(s.world))
 
 
-def describe_atoms(system: AgentSystem) -> list[tuple[str, str]]:
-    """Every atom with what it means (for ``agentbox check --list``)."""
-    out = [(name, text) for name, (text, _f) in ATOMS.items()]
-    out += [(p, "a proposition of the model") for p in system.model.propositions()]
-    return out
+def atoms_markdown() -> str:
+    """The atom tables of ``docs/properties.md``: the state's atoms, then the last step's."""
+
+    def table(atoms: list[Atom]) -> str:
+        rows = [f"| `{a.signature}` | {a.doc} |" for a in atoms]
+        return "\n".join(["| atom | true when |", "| --- | --- |", *rows])
+
+    mind = [a for a in _TABLE if a.feature is None]
+    step = [a for a in _TABLE if a.feature is not None]
+    return (
+        "About the agent's mind, in the state:\n\n"
+        + table(mind)
+        + "\n\nAbout the last step (the transition into the state):\n\n"
+        + table(step)
+        + "\n"
+    )

@@ -8,9 +8,9 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from agentbox.errors import BadInput
+from agentbox.runtime.commands import chosen_selection
 from agentbox.runtime.models import Model, ModelError, load_model
 from agentbox.runtime.trace import write_trace
-from agentbox.semantics.selection import selection_named
 from agentbox.verify.checking import Verification, check_property
 from agentbox.verify.explain import explain, format_steps
 from agentbox.verify.properties import Property, PropertyFileError, expand, load_properties
@@ -122,7 +122,7 @@ def check_command(
         model, props_file, properties or [], every, ltl, fair_weak or [], fair_strong or []
     )
     scenario_name = str(getattr(chosen_scenario, "name", scenario))
-    sel = selection_named(selection)
+    sel = chosen_selection(selection)
     runs: list[Verification] = []
     for prop in props:
         try:

@@ -1,5 +1,6 @@
-"""Properties: named LTL formulas over the atoms of :mod:`agentbox.verify.atoms`, with
-patterns that say common shapes in words, read from ``.props`` files.
+"""Properties: named LTL formulas over the atoms of :mod:`agentbox.verify.atoms` (whose
+arities the parser checks), with patterns that say common shapes in words, read from ``.props``
+files.
 
 A ``.props`` file lists properties; each has a name, a sentence saying what it means, a
 formula, and optionally fairness assumptions::
@@ -26,6 +27,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from agentbox.errors import BadInput
+from agentbox.verify.atoms import ATOMS, arity_error
+from agentbox.verify.syntax import matching, split_args, string_end
 from checker import Fairness, LTLSyntaxError, parse
 
 __all__ = [
@@ -90,7 +93,7 @@ def expand(formula: str) -> str:
     while i < n:
         ch = formula[i]
         if ch == '"':
-            j = _string_end(formula, i)
+            j = string_end(formula, i)
             out.append(formula[i:j])
             i = j
             continue
@@ -102,16 +105,19 @@ def expand(formula: str) -> str:
         name = m.group(0)
         j = m.end()
         if j < n and formula[j] == "(":
-            close = _matching(formula, j)
+            close = matching(formula, j)
             if name in PATTERNS:
                 arity, template, meaning = PATTERNS[name]
-                args = _split_args(formula[j + 1 : close])
+                args = split_args(formula[j + 1 : close])
                 if len(args) != arity:
                     raise ValueError(
                         f"{meaning} (it takes {arity} argument{'s' if arity > 1 else ''})"
                     )
                 out.append("(" + template.format(*[expand(a) for a in args]) + ")")
             else:
+                atom = ATOMS.get(name)
+                if atom is not None and len(split_args(formula[j + 1 : close])) != atom.arity:
+                    raise ValueError(arity_error(atom))
                 out.append(formula[i : close + 1])  # an atom: its arguments are terms, not formulas
             i = close + 1
             continue
@@ -121,59 +127,6 @@ def expand(formula: str) -> str:
 
 
 _IDENT = re.compile(r"[a-z_][A-Za-z0-9_.]*")
-
-
-def _string_end(text: str, i: int) -> int:
-    j = i + 1
-    while j < len(text):
-        if text[j] == "\\":
-            j += 2
-            continue
-        if text[j] == '"':
-            return j + 1
-        j += 1
-    raise ValueError("a string is not closed")
-
-
-def _matching(text: str, open_at: int) -> int:
-    depth = 0
-    j = open_at
-    while j < len(text):
-        ch = text[j]
-        if ch == '"':
-            j = _string_end(text, j)
-            continue
-        if ch == "(":
-            depth += 1
-        elif ch == ")":
-            depth -= 1
-            if depth == 0:
-                return j
-        j += 1
-    raise ValueError(f"the parenthesis at column {open_at + 1} is not closed")
-
-
-def _split_args(text: str) -> list[str]:
-    args, depth, current, j = [], 0, "", 0
-    while j < len(text):
-        ch = text[j]
-        if ch == '"':
-            k = _string_end(text, j)
-            current += text[j:k]
-            j = k
-            continue
-        if ch in "([{":
-            depth += 1
-        elif ch in ")]}":
-            depth -= 1
-        if ch == "," and depth == 0:
-            args.append(current.strip())
-            current = ""
-        else:
-            current += ch
-        j += 1
-    args.append(current.strip())
-    return [a for a in args if a] if any(args) else []
 
 
 _KEYWORDS = ("says", "holds", "fair")

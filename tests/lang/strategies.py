@@ -47,15 +47,20 @@ from agentbox.lang.printer import format_term
 
 _lower = st.sampled_from(string.ascii_lowercase)
 _ident_tail = st.text(string.ascii_letters + string.digits + "_", max_size=6)
-plain_names = st.builds(lambda a, b: a + b, _lower, _ident_tail)
+# keywords are no atom names (an atom written 'if' is the atom with the quotes in its name)
+_KEYWORDS = {"if", "elif", "else", "for", "while", "not", "div", "mod", "true", "false"}
+plain_names = st.builds(lambda a, b: a + b, _lower, _ident_tail).filter(
+    lambda n: n not in _KEYWORDS
+)
+# as in Jason, a quoted atom's quotes are part of its name ('abc' is not abc)
 quoted_names = st.text(
     st.characters(blacklist_characters="'\n\r.", blacklist_categories=("Cs",)), max_size=8
-)
+).map(lambda text: "'" + text + "'")
 atom_names = st.one_of(
     plain_names,
     plain_names,
     quoted_names,
-    st.sampled_from(["true", "false", "not", "begin", "end", "if"]),
+    st.sampled_from(["begin", "end"]),
 )
 ia_names = st.builds(lambda a, b: "." + a + b, _lower, _ident_tail) | st.builds(
     lambda a, b: a + "." + b, plain_names, plain_names
@@ -69,11 +74,26 @@ numbers = st.one_of(
     st.integers(-(10**20), 10**20),
     st.floats(allow_nan=False, allow_infinity=False, width=64),
 ).map(Number)
-strings = st.text(st.characters(blacklist_categories=("Cs",)), max_size=10).map(String)
+
+
+def _writable(value: str) -> bool:
+    """Whether a string literal can have ``value``: Jason's parser turns ``\\n`` and ``\\"``
+    into a newline and a quote, and a string cannot end in a lone backslash or hold a CR."""
+    return (
+        "\\n" not in value
+        and '\\"' not in value
+        and "\r" not in value
+        and not (len(value) - len(value.rstrip("\\"))) % 2
+    )
+
+
+strings = (
+    st.text(st.characters(blacklist_categories=("Cs",)), max_size=10).filter(_writable).map(String)
+)
 
 
 def _atoms() -> st.SearchStrategy[Term]:
-    return atom_names.map(Struct)
+    return st.one_of(atom_names, st.sampled_from(["true", "false"])).map(Struct)
 
 
 def _vars() -> st.SearchStrategy[Var]:
@@ -276,7 +296,8 @@ def code_terms(children: st.SearchStrategy[Term]) -> st.SearchStrategy[CodeTerm]
     plan = st.builds(
         lambda t, c, b, lab, ann: Plan(t, c, b, lab, ann),
         triggers(small),
-        st.one_of(st.none(), small),
+        # a context `true` is none in a plan term, as Jason's Plan.setContext makes it
+        st.one_of(st.none(), small.filter(lambda c: c != Struct("true"))),
         st.lists(deeds(small, code=False), max_size=2).map(tuple).filter(_no_leading_true),
         label,
         st.lists(small, max_size=2).map(sorted_annots),

@@ -59,9 +59,13 @@ def test_comments_are_ignored() -> None:
 
 
 def test_plain_quoted_and_dotted_atoms() -> None:
+    """A quoted atom keeps its quotes, as Jason 3.3's parser does (AS2JavaParser.jj: the
+    ATOM token's image is the functor), so 'abc' is not abc (probe p06_quoted_eq). This
+    test used to say the quotes only delimit; Jason contradicts it."""
     assert parse_term("hello") == atom("hello")
-    assert parse_term("'Hello world'") == Struct("Hello world")
-    assert parse_term("'abc'") == atom("abc")  # quotes only delimit
+    assert parse_term("'Hello world'") == Struct("'Hello world'")
+    assert parse_term("'abc'") == atom("'abc'") != atom("abc")
+    assert parse_term("'a.b'(1)") == Struct("'a.b'", (Number(1),))  # no internal action
     assert parse_term(".print") == Struct(".print")
     assert parse_term("math.sqrt(4)") == Struct("math.sqrt", (Number(4),))
     assert parse_term("pkg.ia(X)").is_internal  # type: ignore[attr-defined]
@@ -100,9 +104,13 @@ def test_integers_stay_integers_and_negatives_fold() -> None:
 
 
 def test_strings_with_escapes() -> None:
+    """Jason's parser (AS2JavaParser.jj, ``string()``) replaces only ``\\n`` and ``\\"``;
+    every other backslash stays (probe p05_printing: "a \\\\ b" prints a \\\\ b). This test
+    used to expect Java-style escapes (``\\t``, ``\\\\``, octal); Jason contradicts it."""
     assert parse_term('"plain"') == String("plain")
-    assert parse_term(r'"a\nb\t\"q\"\\"') == String('a\nb\t"q"\\')
-    assert parse_term(r'"\101"') == String("A")
+    assert parse_term(r'"a\nb\t\"q\"\\"') == String('a\nb\\t"q"\\\\')
+    assert parse_term(r'"\101"') == String("\\101")
+    assert parse_term(r'"x\\ny"') == String("x\\\ny")  # the \n of \\n is a newline
 
 
 # ---- terms -----------------------------------------------------------------------------------
@@ -246,6 +254,52 @@ def test_internal_actions_and_constraints() -> None:
     assert body1("(X + 1) > 3").term == RelExpr(
         RelOp.GT, BinOp(ArithOp.ADD, X, Number(1)), Number(3)
     )
+
+
+@pytest.mark.parametrize(
+    ("text", "expr"),
+    [
+        ("(-1) > 5", RelExpr(RelOp.GT, Number(-1), Number(5))),
+        ("(-1 > 5)", RelExpr(RelOp.GT, Number(-1), Number(5))),
+        (
+            "(-2) div 5 > 9",
+            RelExpr(RelOp.GT, BinOp(ArithOp.INTDIV, Number(-2), Number(5)), Number(9)),
+        ),
+        (
+            "(X + 1) * 2 > 3",
+            RelExpr(
+                RelOp.GT,
+                BinOp(ArithOp.MUL, BinOp(ArithOp.ADD, X, Number(1)), Number(2)),
+                Number(3),
+            ),
+        ),
+        ("((X + 1)) > 3", RelExpr(RelOp.GT, BinOp(ArithOp.ADD, X, Number(1)), Number(3))),
+        ("(-X) > 3", RelExpr(RelOp.GT, UnaryMinus(X), Number(3))),
+        ("(+X) > 3", RelExpr(RelOp.GT, X, Number(3))),
+        (
+            "(-math.abs(X)) < 2",
+            RelExpr(RelOp.LT, UnaryMinus(Struct("math.abs", (X,))), Number(2)),
+        ),
+        ("-(X) < 2", RelExpr(RelOp.LT, UnaryMinus(X), Number(2))),
+        (
+            "-X + 1 > 0",
+            RelExpr(RelOp.GT, BinOp(ArithOp.ADD, UnaryMinus(X), Number(1)), Number(0)),
+        ),
+    ],
+)
+def test_a_body_formula_may_be_an_expression_starting_with_a_parenthesis_or_sign(
+    text: str, expr: RelExpr
+) -> None:
+    """As Jason's ``body_formula`` (AS2JavaParser.jj): whatever after '(' reads as a logical
+    expression is one, so ``(-1) > 5`` is a constraint, not a group holding ``-1``."""
+    assert body1(text) == Deed(DeedKind.CONSTRAINT, expr)
+
+
+def test_signs_before_literals_stay_belief_changes() -> None:
+    assert body1("-b") == Deed(DeedKind.DEL_BEL, b)
+    assert body1("(+b)") == Deed(DeedKind.ADD_BEL, b)
+    assert parse_body("(-b; +c)") == (Deed(DeedKind.DEL_BEL, b), Deed(DeedKind.ADD_BEL, c))
+    assert body1("-b[x]") == Deed(DeedKind.DEL_BEL, Struct("b", (), (atom("x"),)))
 
 
 def test_test_goal_with_formula() -> None:

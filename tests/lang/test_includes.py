@@ -117,3 +117,46 @@ def test_the_namespace_of_an_include_must_be_an_atom(tmp_path: Path) -> None:
     main = write(tmp_path / "main.asl", '{ include("mod.asl", "m") }')
     with pytest.raises(AgentSpeakSyntaxError, match="namespace of an include"):
         parse_file(main)
+
+
+# ---- includes by paths of another machine (Jason's aslSourcePath lookup, SourcePath.fixPath) --
+
+
+def test_an_absolute_path_of_another_machine_is_found_by_name_on_the_include_path(
+    tmp_path: Path,
+) -> None:
+    """``{ include("/home/pi/nowhere/x.asl") }``, a path of the authors' robot, is found with
+    ``-I DIR`` as ``DIR/x.asl`` (and the includes of the included file the same way)."""
+    write(tmp_path / "lib" / "x.asl", 'x.\n{ include("/home/pi/nowhere/y.asl") }')
+    write(tmp_path / "lib" / "y.asl", "y.")
+    main = write(tmp_path / "robot" / "main.asl", '{ include("/home/pi/nowhere/x.asl") }\nm.')
+    p = parse_file(main, [tmp_path / "lib"])
+    assert list(p.components()) == [atom("x"), atom("y"), atom("m")]
+
+
+def test_an_absolute_path_is_first_looked_up_relative_to_each_include_folder(
+    tmp_path: Path,
+) -> None:
+    """Jason joins each aslSourcePath folder and the included path (``path + "/" + f``), so
+    ``/home/pi/a/x.asl`` is ``DIR/home/pi/a/x.asl`` before it is ``DIR/x.asl``."""
+    write(tmp_path / "lib" / "home" / "pi" / "a" / "x.asl", "deep.")
+    write(tmp_path / "lib" / "x.asl", "shallow.")
+    main = write(tmp_path / "main.asl", '{ include("/home/pi/a/x.asl") }')
+    assert list(parse_file(main, [tmp_path / "lib"]).components()) == [atom("deep")]
+
+
+def test_a_relative_path_not_found_is_looked_up_by_its_file_name(tmp_path: Path) -> None:
+    write(tmp_path / "lib" / "x.asl", "x.")
+    main = write(tmp_path / "main.asl", '{ include("../elsewhere/x.asl") }')
+    assert list(parse_file(main, [tmp_path / "lib"]).components()) == [atom("x")]
+
+
+def test_without_the_folder_an_absolute_path_is_an_error_with_a_hint(tmp_path: Path) -> None:
+    """The fallbacks use only the folders given (``-I``, aslSourcePath), never the including
+    file's own folder or agentbox's library: nothing is found by name without being asked."""
+    write(tmp_path / "x.asl", "x.")
+    main = write(tmp_path / "main.asl", '{ include("/home/pi/nowhere/x.asl") }')
+    with pytest.raises(AgentSpeakSyntaxError) as info:
+        parse_file(main)
+    assert "cannot find the included file '/home/pi/nowhere/x.asl'" in info.value.message
+    assert "-I DIR" in info.value.message

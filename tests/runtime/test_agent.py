@@ -159,3 +159,24 @@ def test_stop_mas_marks_the_agent_stopped() -> None:
     agent = Agent.from_source("!g. +!g <- .stopMAS; .print(never).", "a")
     agent.step()
     assert agent.stopped
+
+
+def test_the_runner_reads_an_agent_through_public_accessors() -> None:
+    """busy / acting / deadlines / clock / config / belief_base: what a runner needs, without
+    reaching into the working step."""
+    agent = Agent.from_source("!g. +!g <- move; .wait(50); .print(done).", "ag")
+    assert agent.busy and not agent.acting and agent.deadlines() == []
+    assert agent.config.name == "ag" and agent.config.tick >= 1
+    t = agent.step()
+    while not t.actions:
+        t = agent.step()
+    assert agent.acting and agent.busy  # the action's result is not back
+    feedback = [(agent.pending_action_id(a), True, "") for a in t.actions]
+    agent.clock = 1000
+    agent.step(feedback=feedback)
+    while not agent.deadlines():
+        agent.step()
+    assert not agent.acting and not agent.busy and not agent.idle  # only waiting on time
+    assert agent.deadlines()[0] > 1000 and agent.runnable
+    agent.add_belief("hot")
+    assert any(b.functor == "hot" for b in agent.belief_base.beliefs())

@@ -50,4 +50,4 @@ def test_subscribers_are_told_of_providers_now_and_to_come() -> None:
 
 def test_without_a_multi_agent_run_there_is_no_directory() -> None:
     kind, message = failure(".df_search(s, L)")
-    assert kind == "ia_failed" and "no directory facilitator" in message
+    assert kind == "internal_action" and "no directory facilitator" in message  # thrown

@@ -141,16 +141,19 @@ def test_no_environment_keeps_beliefs_and_skips_idle_agents() -> None:
     assert Runner([agent]).env.__class__ is NoEnvironment  # the default
 
 
-def test_messages_sent_in_a_round_arrive_in_the_next() -> None:
+def test_a_message_goes_straight_into_the_receivers_mailbox() -> None:
+    """As Jason's local architecture (LocalAgArch.sendMsg): an agent later in the round reads
+    a message in that round's cycle; one earlier (or the sender itself) in the next round."""
     a = Agent.from_source("!g. +!g <- .send(b, tell, hi); .print(sent).", "a")
-    b = Agent.from_source("+hi[source(S)] <- .print(hi, from, S).", "b")
+    b = Agent.from_source("+hi[source(S)] <- .print(hi, from, S); .send(a, tell, ho).", "b")
     cycles: list[tuple[str, int, tuple[str, ...]]] = []
     runner = Runner([a, b], None, RunOptions(), io.StringIO(), io.StringIO())
     runner.observers.append(lambda ag, t: cycles.append((ag.name, ag.cycles, t.outputs)))
     runner.run()
-    # round 1: a sends (b has nothing to do); round 2: a prints, b reads the message and its
-    # +hi plan runs in the same cycle (ProcMsg, then SelEv of +hi, then ExecInt).
-    assert [c for c in cycles if c[2]] == [("a", 2, ("sent",)), ("b", 1, ("hifroma",))]
+    # round 1: a sends, and b reads the message: its +hi plan runs in the same cycle (ProcMsg,
+    # then SelEv of +hi, then ExecInt); round 2: a prints, b answers; a reads it in round 3
+    assert [c for c in cycles if c[2]] == [("b", 1, ("hifroma",)), ("a", 2, ("sent",))]
+    assert a.believes("ho[source(b)]") and len([c for c in cycles if c[0] == "a"]) == 3
 
 
 def test_send_to_an_unknown_agent_fails_the_goal() -> None:

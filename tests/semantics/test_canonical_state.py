@@ -96,8 +96,9 @@ def test_a_belief_told_then_untold_leaves_the_state_as_if_never_told() -> None:
     s = load("q.")
     tell = Message("bob", "ag", "tell", lit("x(1)"), "mid1")
     untell = Message("bob", "ag", "untell", lit("x(1)"), "mid2")
-    told = run(run(s, 1, messages=[tell]), 1, messages=[untell])
-    never = run(s, 2)
+    # the untell is a plan (Jason's kqmlPlans): its -x(1) event is discarded a cycle later
+    told = run(run(run(s, 1, messages=[tell]), 1, messages=[untell]), 1)
+    never = run(s, 3)
     same(told, never)
 
 
@@ -157,10 +158,21 @@ def test_intentions_of_equal_plan_libraries_are_equal(history: str) -> None:
     else:
         tell_how = Message("bob", "ag", "tellHow", String("@x +!x <- .print(x)."), "mid1")
         untell_how = Message("bob", "ag", "untellHow", atom("x"), "mid2")
-        other = run(run(s, 1, messages=[tell_how]), 1, messages=[untell_how])
-        s = run(s, 2)
+        # each is a plan of two steps, then one (Jason's kqmlPlans)
+        other = run(run(run(s, 1, messages=[tell_how]), 1, messages=[untell_how]), 1)
+        s = run(s, 3)
     same(s, other)  # no intentions yet: equal
     same(run(with_events(s, goal("g")), 1), run(with_events(other, goal("g")), 1))
+
+
+def test_a_loop_does_not_remember_its_previous_iterations() -> None:
+    """Each test of a ``while`` starts from the bindings before the loop (Jason's
+    ``stdlib/loop.java``): in its second iteration a loop equals the first iteration of the
+    same loop started with the beliefs the first left."""
+    src = "+!g <- while (c(N) & N < 3) {{ Y = N; -+c(N + 1) }}; .print(done).\nc({}).\n"
+    second = run(with_events(load(src.format(0)), goal("g")), 4)  # test, Y = N, -+c, test
+    first = run(with_events(run(load(src.format(1)), 3), goal("g")), 1)
+    same(second, first)
 
 
 # ---- different minds are different states ---------------------------------------------------

@@ -239,7 +239,7 @@ def test_an_error_in_a_context_makes_the_plan_not_applicable() -> None:
     reported = [f for t in r.transitions for f in t.failures]
     assert [(f.kind, f.context, f.dropped) for f in reported] == [
         ("arithmetic_error", "p0", False),
-        ("ia_failed", "p1", False),
+        ("internal_action", "p1", False),  # thrown: Jason's JasonException
     ]
     assert all(f.trigger == "+!g[source(self)]" for f in reported)
 

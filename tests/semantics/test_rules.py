@@ -207,11 +207,15 @@ def test_one_message_is_handled_per_cycle() -> None:
 
 
 def test_an_untold_message_removes_the_senders_belief() -> None:
+    """Jason's kqmlPlans: an untell is the goal ``!kqml_received(bob, untell, C, Id)``,
+    whose (atomic) plan removes the belief with a new focus; that ``-hello`` event comes next."""
     s = load("-hello(X)[source(A)] <- .print(A).")
     _, s1 = run_cycle(s, messages=[tell("hello(1)")])
     t, s2 = run_cycle(s1, messages=[tell("hello(1)", "untell", n=2)])
+    assert trig(t.event) == "+!kqml_received(bob,untell,hello(1),mid2)"
     assert texts(t.removed) == ["hello(1)[source(bob)]"]
     assert not believes(s2, "hello(1)")
+    t, _ = run_cycle(s2)
     assert trig(t.event) == "-hello(1)[source(bob)]"
 
 
@@ -735,12 +739,19 @@ def test_exec_constraint_that_fails_fails_the_goal() -> None:
     ("n", "branch"), [(7, ".print(big)"), (3, ".print(mid)"), (1, ".print(small)")]
 )
 def test_exec_if_elif_else_runs_the_first_branch_whose_condition_holds(n: int, branch: str) -> None:
+    """Each ``elif`` is a step of its own: Jason parses it as an ``if`` in the else branch
+    (AS2JavaParser.jj stmtIFCommon, stdlib/if_then_else.java)."""
     s = load(
         f"!g({n}). +!g(N) <- if (N > 5) {{ .print(big) }} elif (N > 2) {{ .print(mid) }} "
         "else { .print(small) }; .print(next)."
     )
     t, s1 = run_cycle(s)
     assert t.outputs == ()
+    if n <= 5:  # the first condition failed: the elif is next
+        assert rest(only_running(s1).top)[1:] == [".print(next)"]
+        assert rest(only_running(s1).top)[0].startswith("if (N > 2)")
+        t, s1 = run_cycle(s1)
+        assert t.outputs == ()
     assert rest(only_running(s1).top) == [branch, ".print(next)"]
 
 
@@ -778,6 +789,49 @@ def test_exec_for_runs_its_body_once_per_answer() -> None:
     assert [o for t in ts for o in t.outputs] == ["a", "b"]
     top = only_running(s2).top
     assert rest(top) == [".print(next)"] and value(top, "Y") is None
+
+
+def test_exec_while_tests_each_time_from_the_bindings_before_the_loop() -> None:
+    """Jason's ``stdlib/loop.java`` keeps the unifier from before the loop and restores it
+    before each test: what one iteration binds (``Y``) is free in the next, and after the
+    loop. (A body binding a variable used to make the second iteration fail.)"""
+    r = run(
+        "n(0). !g.\n+!g <- X = 7; while (n(K) & K < 2) { Y = K * 10; .print(Y); -+n(K + 1) };"
+        " if (.ground(Y)) { .print(bound) } else { .print(X, free) }."
+    )
+    assert r.outputs == ["0", "10", "7free"]
+    assert r.failures == []
+
+
+def test_exec_for_runs_each_iteration_from_the_bindings_before_the_loop() -> None:
+    """Jason's ``stdlib/foreach.java``: each iteration's unifier is the one from before the
+    loop plus that answer; the backup is restored at the end, so the loop's variables and what
+    its body bound are free afterwards."""
+    r = run(
+        "!g.\n+!g <- X = 1; for (.member(Y, [a, b])) { Z = f(Y); .print(Z) };"
+        " if (.ground(Y) | .ground(Z)) { .print(bound) } else { .print(X, free) }."
+    )
+    assert r.outputs == ["f(a)", "f(b)", "1free"]
+    assert r.failures == []
+
+
+def test_exec_if_keeps_what_its_branch_binds() -> None:
+    """Jason's ``stdlib/if_then_else.java`` inserts the branch into the plan: no unifier is
+    restored, so bindings made in the branch are seen after the ``if``."""
+    r = run("!g.\n+!g <- if (true) { Z = 1 } else { Z = 2 }; .print(Z).")
+    assert r.outputs == ["1"]
+
+
+def test_if_while_and_for_each_take_one_step() -> None:
+    """Jason runs ``.if_then_else``, ``.loop`` and ``.foreach`` as one internal action each
+    (one ExecInt), then the body's formulas: one line printed per cycle shows the steps."""
+    s = load(
+        "!g.\n+!g <- while (false) { .print(never) }; if (true) { .print(i) };"
+        " for (.member(Y, [a, b])) { .print(Y) }; .print(end)."
+    )
+    ts, _ = cycles(s, 9)
+    # while; if; .print(i); for; .print(a); for; .print(b); for (no answer left); .print(end)
+    assert [t.outputs for t in ts] == [(), (), ("i",), (), ("a",), (), ("b",), (), ("end",)]
 
 
 # ---- Fail ----------------------------------------------------------------------------------

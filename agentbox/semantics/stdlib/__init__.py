@@ -9,6 +9,7 @@ from agentbox.semantics.stdlib import comm as _comm  # noqa: F401
 from agentbox.semantics.stdlib import directory as _directory  # noqa: F401
 from agentbox.semantics.stdlib import intentions as _intentions  # noqa: F401
 from agentbox.semantics.stdlib import io as _io  # noqa: F401
+from agentbox.semantics.stdlib import kqml as _kqml  # noqa: F401
 from agentbox.semantics.stdlib import lists as _lists  # noqa: F401
 from agentbox.semantics.stdlib import plans as _plans  # noqa: F401
 from agentbox.semantics.stdlib import queries as _queries  # noqa: F401

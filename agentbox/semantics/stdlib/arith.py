@@ -2,8 +2,9 @@
 
 Functions take ground arguments and return a number; Jason computes them with Java doubles,
 and here a result that Jason's double holds as an integral value of an integral operation
-(``math.floor(2.5)``, ``math.abs(-3)``, ``math.sum([1,2])``) stays a Python ``int``, so it prints
-the same (``2``, ``3``) and keeps exact integer arithmetic. Errors raise ``arithmetic_error``.
+(``math.floor(2.5)``, ``math.abs(-3)``, ``math.sum([1,2])``) is a Python ``int``, the same value
+(:class:`~agentbox.lang.ast.Number` turns one beyond 2**53 into the double it rounds to).
+Errors raise ``arithmetic_error``.
 
 Random numbers come from a splitmix64 generator whose whole state is the agent's integer
 ``rng`` (``step.rng``): every run with the same seed draws the same numbers. The seed starts
@@ -300,7 +301,10 @@ def round_(args: tuple[Term, ...], q: Query) -> Term:
         return Number(0)
     if math.isinf(x):
         return Number((1 << 63) - 1 if x > 0 else -(1 << 63))
-    return Number(math.floor(x + 0.5))
+    r = math.floor(x)
+    if x - r >= 0.5:  # exact, unlike floor(x + 0.5) for 0.49999999999999994
+        r += 1
+    return Number(max(-(1 << 63), min(r, (1 << 63) - 1)))  # a Java long
 
 
 @function("math.abs", 1)

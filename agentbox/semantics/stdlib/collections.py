@@ -35,7 +35,7 @@ from typing import Any
 from agentbox.lang.ast import ListTerm, Number, Struct, Term, Var, atom
 from agentbox.lang.order import order_key
 from agentbox.lang.printer import format_term
-from agentbox.semantics.errors import ReasoningError
+from agentbox.semantics.errors import INTERNAL_ACTION, ReasoningError
 from agentbox.semantics.logic import Query
 from agentbox.semantics.stdlib.registry import internal_action
 from agentbox.semantics.stdlib.terms import (
@@ -58,7 +58,8 @@ __all__ = [
     "sorted_unique",
 ]
 
-_FUNCTOR = {"set": "$set", "queue": "$queue", "map": "$map"}
+# the quotes are part of the functor, as in a quoted atom read from text ('$set'(0))
+_FUNCTOR = {"set": "'$set'", "queue": "'$queue'", "map": "'$map'"}
 # the heap tag of each kind of object, and the reference kind of each tag
 _KIND_OF_TAG = {"set": "set", "queue": "queue", "pqueue": "queue", "map": "map"}
 
@@ -83,7 +84,7 @@ def _step(q: Query, name: str) -> Any:
     step = q.step
     if step is None:
         raise ReasoningError(
-            "ia_failed", f"{name} needs a running agent: its objects live in the agent's state"
+            INTERNAL_ACTION, f"{name} needs a running agent: its objects live in the agent's state"
         )
     return step
 
@@ -102,7 +103,7 @@ def _new(q: Query, name: str, value: Value) -> Struct:
 def _get(q: Query, ref: Term, name: str = "this action") -> Value:
     value: Value | None = _step(q, name).heap.get(ref_id(ref))
     if value is None:
-        raise ReasoningError("ia_failed", f"{format_term(ref)} is not an object of this agent")
+        raise ReasoningError(INTERNAL_ACTION, f"{format_term(ref)} is not an object of this agent")
     return value
 
 

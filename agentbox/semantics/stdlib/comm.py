@@ -11,7 +11,7 @@ from __future__ import annotations
 from agentbox.lang.ast import ListTerm, Number, String, Struct, Term, atom
 from agentbox.lang.printer import jason_text
 from agentbox.semantics.calls import Call
-from agentbox.semantics.errors import ReasoningError
+from agentbox.semantics.errors import INTERNAL_ACTION, ReasoningError
 from agentbox.semantics.messages import PERFORMATIVES, send
 from agentbox.semantics.stdlib.registry import body_action
 from agentbox.semantics.stdlib.terms import check_arity, wrong_argument
@@ -41,7 +41,7 @@ def _receiver(t: Term, arg: Term) -> str:
     if type(t) is String:
         return t.value
     raise ReasoningError(
-        "ia_failed", f".send: the receiver {jason_text(t)} in {jason_text(arg)} is not an atom"
+        INTERNAL_ACTION, f".send: the receiver {jason_text(t)} in {jason_text(arg)} is not an atom"
     )
 
 
@@ -57,7 +57,7 @@ def _performative(t: Term, name: str) -> str:
     # Jason sends a message with any performative (its receiver handles it with user
     # kqml_received plans, which agentbox does not have): agentbox rejects it
     raise ReasoningError(
-        "ia_failed",
+        INTERNAL_ACTION,
         f"{name}: unknown performative {jason_text(t)} (use one of {', '.join(sorted(PERFORMATIVES))})",
     )
 
@@ -79,12 +79,13 @@ def send_action(call: Call) -> bool:
     content = args[2]
     synchronous = len(args) >= 4 and ilf in _ASKS
     in_reply_to: str | None = None
-    if len(args) >= 4 and ilf in ("tell", "untell"):
+    if len(args) >= 4 and ilf.startswith(("tell", "untell")):
         # jason/stdlib/send.java: "(un)tell ... with 4 args is a reply to" the message args[3]
+        # (tellHow too: Message.isTell is a prefix test)
         mid = args[3]
         if type(mid) is not Struct or mid.args:
             raise ReasoningError(
-                "ia_failed",
+                INTERNAL_ACTION,
                 f"The Message ID ('{jason_text(mid)}') parameter of .send is not an atom!",
             )
         in_reply_to = mid.functor
@@ -93,7 +94,7 @@ def send_action(call: Call) -> bool:
         timeout = args[4]
         if type(timeout) is not Number:
             raise ReasoningError(
-                "ia_failed",
+                INTERNAL_ACTION,
                 f"The 5th parameter of .send must be a number (timeout) and not '{jason_text(timeout)}'!",
             )
         # a deadline of 0 would mean none: a timeout of 0 ends at the next check

@@ -3,7 +3,7 @@
 
 The directory is the multi-agent run's (:mod:`agentbox.runtime.directory`), reached through
 the reasoning step; without one (a lone agent, the checker) these actions fail with
-``ia_failed``. A service is a term, optionally with a type (``.df_register(sell(book), shop)``),
+``internal_action``. A service is a term, optionally with a type (``.df_register(sell(book), shop)``),
 kept as its text as Jason keeps it; searches answer with the providers in name order.
 """
 
@@ -14,7 +14,7 @@ from typing import Any
 from agentbox.lang.ast import ListTerm, String, Term, atom
 from agentbox.lang.printer import jason_text
 from agentbox.semantics.calls import Call
-from agentbox.semantics.errors import ReasoningError
+from agentbox.semantics.errors import INTERNAL_ACTION, ReasoningError
 from agentbox.semantics.stdlib.registry import body_action
 from agentbox.semantics.stdlib.terms import check_arity
 
@@ -25,7 +25,8 @@ def _directory(call: Call, name: str) -> Any:
     d = call.step.services
     if d is None:
         raise ReasoningError(
-            "ia_failed", f"{name}: there is no directory facilitator (it needs a multi-agent run)"
+            INTERNAL_ACTION,
+            f"{name}: there is no directory facilitator (it needs a multi-agent run)",
         )
     return d
 

@@ -18,6 +18,7 @@ from typing import Any
 
 from agentbox.lang.ast import ListTerm, Number, String, Struct, Term
 from agentbox.lang.printer import format_number
+from agentbox.semantics.stdlib.text import text_of
 
 __all__ = ["FormatError", "java_format"]
 
@@ -117,8 +118,6 @@ def _string(a: _Arg, heap: Any) -> str:
         return "[" + ", ".join(_string(i, heap) for i in a.value) + "]"
     if a.value is not None:
         return str(a.value)
-    from agentbox.semantics.stdlib.io import text_of
-
     return text_of(a.term, heap)
 
 

@@ -23,11 +23,10 @@ from agentbox.lang.ast import (
     Var,
     atom,
 )
-from agentbox.lang.order import sorted_annots
 from agentbox.lang.printer import jason_text
 from agentbox.semantics.calls import Call
 from agentbox.semantics.code import code_terms, resolve_code, substitute_code
-from agentbox.semantics.errors import ReasoningError
+from agentbox.semantics.errors import IA_FAILED, INTERNAL_ACTION, WRONG_ARGUMENTS, ReasoningError
 from agentbox.semantics.logic import Query, solve_first
 from agentbox.semantics.state import IM, Event, Intention, Waiting
 from agentbox.semantics.stdlib.registry import body_action, internal_action
@@ -76,6 +75,51 @@ def _suspended_event(w: Waiting) -> Event | None:
     return w.key if w.reason == "suspended" and type(w.key) is Event else None
 
 
+def shown_id(i: Intention) -> int:
+    """The identifier the agent sees for ``i``: Jason numbers intentions from 1, agentbox from
+    0 (the smallest number free, so that states stay canonical; see docs/semantics.md)."""
+    return i.iid + 1
+
+
+_ACT = atom("act")
+_SUSPEND_IA = atom("suspend_ia")
+_WAITING_ASK = atom("waiting_ask")
+
+
+def suspended_reason(w: Waiting, q: Query) -> Term:
+    """Why ``w``'s intention is set aside, as Jason's ``Intention.getSuspendedReason``: a
+    ``.wait`` gives ``wait(Id)`` annotated with what it waits for (``time(Ms)``, the event's
+    literal or the condition: jason/stdlib/wait.java), a question ``waiting_ask``, ``.suspend``
+    ``suspend_ia`` — except for an intention that was already waiting, which keeps its reason
+    (suspend.java leaves the pending intentions' reasons as they are)."""
+    reason = w.reason
+    if reason == "suspended":
+        inner = w.key
+        return suspended_reason(inner, q) if type(inner) is Waiting else _SUSPEND_IA
+    if reason == "answer":
+        return _WAITING_ASK
+    i = w.intention
+    what: Term | None = None
+    if reason == "event" and type(w.key) is Trigger:
+        what = resolve(w.key.literal, i.top.subst, q)
+    elif reason == "condition" and isinstance(w.key, Term):
+        what = resolve(w.key, i.top.subst, q)
+    else:
+        args = i.top.body.formula.term.args if _at_wait(i) else ()  # type: ignore[union-attr]
+        ms = resolve(args[0], i.top.subst, q) if args else None
+        if type(ms) is Number:
+            what = Struct("time", (Number(int(ms.value)),))
+    return Struct("wait", (Number(shown_id(i)),), (what,) if what is not None else ())
+
+
+def _at_wait(i: Intention) -> bool:
+    """Whether ``i``'s current formula is a call of ``.wait``."""
+    body = i.top.body
+    f = body.formula if body is not None else None
+    term = getattr(f, "term", None)
+    return type(term) is Struct and term.functor == ".wait"
+
+
 def drop_intentions_with(step: Step, goal: Term) -> None:
     """Drop every running, waiting or pending intention that has ``goal``."""
     q = step.query
@@ -110,7 +154,7 @@ def drop_desire(step: Step, goal: Term, call: Call | None) -> None:
 
 def _one_goal(call: Call) -> Term:
     if len(call.args) != 1:
-        raise ReasoningError("ia_failed", "expected one argument, the goal")
+        raise ReasoningError(WRONG_ARGUMENTS, "expected one argument, the goal")
     g = call.args[0]
     if type(g) is CodeTerm and isinstance(g.code, Trigger):
         return g.code.literal
@@ -245,11 +289,11 @@ def succeed_goal(call: Call) -> bool:
 @body_action(".fail_goal")
 def fail_goal(call: Call) -> bool:
     """``.fail_goal(G)``: the plans pursuing ``G`` fail: the subgoals above ``G`` are removed and
-    ``G`` fails as if its plan had failed (``-!G`` with ``error(ia_failed)``), wherever it is
-    pursued (as ``.succeed_goal``); an event ``+!G`` not yet handled becomes ``-!G`` (Jason's
-    ``fail_goal.dropInEvent``)."""
+    ``G`` fails as if its plan had failed, wherever it is pursued (as ``.succeed_goal``); an
+    event ``+!G`` not yet handled becomes ``-!G`` (Jason's ``fail_goal.dropInEvent``). As in
+    Jason the ``-!G`` event has no ``error`` annotations (``addAnnotsToFailEvent`` adds none)."""
     from agentbox.lang.printer import format_term
-    from agentbox.semantics.rules import _error_annots, generate_goal_deletion
+    from agentbox.semantics.rules import generate_goal_deletion
 
     step = call.step
     goal = _one_goal(call)
@@ -260,16 +304,15 @@ def fail_goal(call: Call) -> bool:
         k = _goal_index(i, goal, q)
         if k is None:
             return False
-        generate_goal_deletion(step, Intention(i.iid, i.ims[: k + 1]), "ia_failed", message)
+        generate_goal_deletion(
+            step, Intention(i.iid, i.ims[: k + 1]), IA_FAILED, message, annotate=False
+        )
         return True
 
     def failure_event(e: Event) -> Event:
-        """The event ``+!G`` turned into ``-!G``, with the annotations of a failure."""
-        lit = e.trigger.literal
-        if type(lit) is Struct:
-            annots = _error_annots("ia_failed", message, None, None)
-            lit = lit.with_annots(sorted_annots((*lit.annots, *annots)))
-        return Event(Trigger(TriggerOp.DEL, TriggerType.ACHIEVE, lit), e.intention)
+        """The event ``+!G`` turned into ``-!G`` (as it is: Jason's dropInEvent only changes
+        the trigger's operator)."""
+        return Event(Trigger(TriggerOp.DEL, TriggerType.ACHIEVE, e.trigger.literal), e.intention)
 
     # Jason's order: the events, the running intentions, the current one, PA, PI
     events = list(step.events)
@@ -299,25 +342,24 @@ def fail_goal(call: Call) -> bool:
 
 @body_action(".fail")
 def fail(call: Call) -> bool:
-    """``.fail``: the current plan fails (``error(ia_failed)`` and, as Jason's, an empty
-    ``error_msg``); ``.fail(error(E), error_msg(M), reason(R), ...)`` names the error and its
-    message (Jason's default message with arguments: "fail"), and every other argument is an
-    annotation of the failure event too (``fail.java``). In a context it has no answer."""
-    if call.im is None:
+    """``.fail``: the current plan fails. Without arguments the action answers false
+    (``error(ia_failed)``, an empty ``error_msg``); with arguments it throws, as Jason's
+    ``fail.java``: ``error(internal_action)``, the message of an ``error_msg(M)`` argument
+    (default "fail"), and every other argument an annotation of the failure event too (an
+    ``error(E)`` argument is one more ``error`` annotation). In a context it has no answer."""
+    if call.im is None or not call.args:
         return False
-    kind = "ia_failed"
-    message = "fail" if call.args else ""
+    message = "fail"
     extra: list[Term] = []
+    given_msg = False
     for a in call.args:
-        if type(a) is Struct and len(a.args) == 1 and a.functor in ("error", "error_msg"):
-            if a.functor == "error" and kind == "ia_failed":
-                kind = getattr(a.args[0], "functor", kind)
-            elif a.functor == "error_msg":
-                m = a.args[0]
-                message = m.value if type(m) is String else jason_text(m)
-        elif type(a) is Struct:
+        if not given_msg and type(a) is Struct and a.functor == "error_msg" and a.args:
+            m = a.args[0]
+            message = m.value if type(m) is String else jason_text(m)
+            given_msg = True
+        else:
             extra.append(a)
-    raise ReasoningError(kind, message, tuple(extra))
+    raise ReasoningError(INTERNAL_ACTION, message, tuple(extra))
 
 
 @body_action(".wait", context=False)
@@ -330,7 +372,7 @@ def wait(call: Call) -> bool:
     args = call.args
     if not args or len(args) > 3:
         raise ReasoningError(
-            "ia_failed",
+            WRONG_ARGUMENTS,
             ".wait needs a time, an event or a condition (and a timeout and a variable)",
         )
     first = args[0]
@@ -338,7 +380,9 @@ def wait(call: Call) -> bool:
     if len(args) > 1:
         t = args[1]
         if type(t) is not Number:
-            raise ReasoningError("ia_failed", ".wait's timeout must be a number of milliseconds")
+            raise ReasoningError(
+                INTERNAL_ACTION, ".wait's timeout must be a number of milliseconds"
+            )
         timeout = int(t.value)
     if type(first) is Number:
         ms = int(first.value)
@@ -498,14 +542,17 @@ def intend(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
 @internal_action(".suspended")
 def suspended(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     """``.suspended(G, R)``: an intention with the goal ``G`` is set aside: waiting for an action
-    (``R`` is the string ``"act"``, as in Jason) or for another reason (``R`` is ``suspended``,
-    ``wait``, ``event``, ``condition`` or ``answer``). One answer: the first such intention, as
-    Jason's ``suspended`` (intentions waiting for an action first, then the others)."""
+    (``R`` is the atom ``act``, as in Jason) or for another reason (``R`` as
+    :func:`suspended_reason`: ``wait(2)[time(50)]``, ``suspend_ia``, ``waiting_ask``). One
+    answer: the first such intention, as Jason's ``suspended`` (intentions waiting for an
+    action first, then the others)."""
     step = q.step
     if step is None:
         return
-    found: list[tuple[Intention, Term]] = [(p.intention, String("act")) for p in step.pending]
-    found.extend((w.intention, atom(w.reason)) for w in step.waiting if _suspended_event(w) is None)
+    found: list[tuple[Intention, Term]] = [(p.intention, _ACT) for p in step.pending]
+    found.extend(
+        (w.intention, suspended_reason(w, q)) for w in step.waiting if _suspended_event(w) is None
+    )
     for i, reason in found:
         s1 = _topmost_goal(i, args[0], s, q)
         if s1 is not None:
@@ -527,7 +574,8 @@ def _state_of(i: Intention, step: Step) -> Term:
         if w.intention.iid == i.iid:
             if w.reason == "suspended":
                 return atom("suspended")
-            return Struct("waiting", annots=(Struct("reason", (atom(w.reason),)),))
+            reason = suspended_reason(w, step.query)
+            return Struct("waiting", annots=(Struct("reason", (reason,)),))
     return atom("running")
 
 
@@ -591,7 +639,7 @@ def intention(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
         if i.iid in seen:
             continue
         seen.add(i.iid)
-        s1 = unify(args[0], Number(i.iid), s, q)
+        s1 = unify(args[0], Number(shown_id(i)), s, q)
         if s1 is not None:
             s1 = unify(args[1], _state_of(i, step), s1, q)
         if s1 is not None and len(args) > 2:
@@ -608,7 +656,7 @@ def current_intention(call: Call) -> bool:
     for ``.intention`` (Jason's ``Intention.getAsTerm``)."""
     i = call.intention
     stack = ListTerm(tuple(_im_term(im, call.query) for im in reversed(i.ims)))
-    return call.bind(0, Struct("intention", (Number(i.iid), stack)))
+    return call.bind(0, Struct("intention", (Number(shown_id(i)), stack)))
 
 
 @body_action(".stopMAS")

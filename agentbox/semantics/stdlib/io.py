@@ -5,27 +5,12 @@ from __future__ import annotations
 from typing import Any
 
 from agentbox.lang.ast import String, Term, Var
-from agentbox.lang.printer import jason_text
 from agentbox.semantics.calls import Call
-from agentbox.semantics.errors import ReasoningError
-from agentbox.semantics.stdlib.collections import format_with_heap
+from agentbox.semantics.errors import INTERNAL_ACTION, ReasoningError
 from agentbox.semantics.stdlib.formatting import FormatError, java_format
 from agentbox.semantics.stdlib.registry import body_action
 from agentbox.semantics.stdlib.terms import wrong_argument
-
-__all__ = ["text_of"]
-
-
-def text_of(t: Term, heap: Any = None) -> str:
-    """How ``.print`` shows a term: strings without quotes, other terms as Jason's
-    ``toString`` writes them (``(5 > 10)``), and the sets, queues and maps of ``heap`` (the
-    agent's objects) by their contents as Jason shows them (``{a,b}``, ``[a, b]``,
-    ``{k->v}``)."""
-    if type(t) is String:
-        return t.value
-    if heap:
-        return format_with_heap(t, heap, jason_text)
-    return jason_text(t)
+from agentbox.semantics.stdlib.text import text_of
 
 
 def _print_text(t: Term, heap: Any) -> str:
@@ -61,6 +46,6 @@ def printf(call: Call) -> bool:
     try:
         text = java_format(args[0].value, args[1:], call.step.heap)
     except FormatError as e:
-        raise ReasoningError("ia_failed", f".printf: {e}") from None
+        raise ReasoningError(INTERNAL_ACTION, f".printf: {e}") from None
     call.output(text)
     return True

@@ -19,7 +19,7 @@ from collections.abc import Iterator
 from agentbox.lang.ast import NIL, ListTerm, Number, String, Term, Var
 from agentbox.lang.order import order_key
 from agentbox.semantics.calls import Call
-from agentbox.semantics.errors import ReasoningError
+from agentbox.semantics.errors import INTERNAL_ACTION, ReasoningError
 from agentbox.semantics.logic import Query
 from agentbox.semantics.stdlib.arith import next_int
 from agentbox.semantics.stdlib.collections import object_elements, object_size, sorted_unique
@@ -119,7 +119,8 @@ def concat(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     if type(a[0]) is ListTerm:
         if type(last) is not Var and type(last) is not ListTerm:
             raise ReasoningError(
-                "ia_failed", f"Last argument of concat '{show(last)}' is not a list nor a variable."
+                INTERNAL_ACTION,
+                f"Last argument of concat '{show(last)}' is not a list nor a variable.",
             )
         items: list[Term] = []
         tail: Term | None = None
@@ -139,7 +140,7 @@ def _java_regex(name: str, pattern: str) -> re.Pattern[str]:
         return re.compile(pattern)
     except re.error as e:
         raise ReasoningError(
-            "ia_failed", f"{name}: '{pattern}' is not a valid regular expression: {e}"
+            INTERNAL_ACTION, f"{name}: '{pattern}' is not a valid regular expression: {e}"
         ) from None
 
 
@@ -177,7 +178,7 @@ def delete(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
             kept = tuple(x for x in a[1].items if unify(a[0], x, s, q) is None)
             return _one(unify(args[2], ListTerm(kept), s, q))
     raise ReasoningError(
-        "ia_failed", "Incorrect use of the internal action '.delete' (see documentation)."
+        INTERNAL_ACTION, "Incorrect use of the internal action '.delete' (see documentation)."
     )
 
 
@@ -225,7 +226,7 @@ def nth(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     if type(index) is Number:
         i = int(index.value)
         if i < 0 or i >= len(items):
-            raise ReasoningError("ia_failed", f"nth: index {i} is out of bounds ({len(items)})")
+            raise ReasoningError(INTERNAL_ACTION, f"nth: index {i} is out of bounds ({len(items)})")
         return _one(unify(args[2], items[i], s, q))
     return _positions(index, items, args[2], s, q)
 

@@ -1,5 +1,5 @@
 """Plans and beliefs at run time: ``.add_plan``, ``.remove_plan``, ``.relevant_plans``,
-``.plan_label``, ``.abolish``.
+``.plan_label``, ``.abolish``, ``.asserta``, ``.assertz``.
 
 A plan's sources are ``source(S)`` annotations of its label, as in Jason's plan library
 (jason/asSyntax/PlanLibrary.java); a plan without one is the agent's own (``source(self)``).
@@ -20,16 +20,21 @@ from agentbox.lang.ast import (
     Struct,
     Term,
     Trigger,
+    TriggerOp,
+    TriggerType,
+    Var,
     atom,
 )
 from agentbox.lang.order import sorted_annots
 from agentbox.lang.printer import format_term, jason_text
+from agentbox.semantics.beliefs import SOURCE_SELF, has_source
 from agentbox.semantics.calls import Call
-from agentbox.semantics.errors import ReasoningError
-from agentbox.semantics.program import PlanLibrary
+from agentbox.semantics.errors import INTERNAL_ACTION, ReasoningError
+from agentbox.semantics.program import PlanLibrary, labelled_plan
+from agentbox.semantics.state import Event
 from agentbox.semantics.stdlib.registry import body_action
 from agentbox.semantics.stdlib.terms import check_arity, wrong_argument
-from agentbox.semantics.terms import unify
+from agentbox.semantics.terms import FRESH, free_vars, substitute, unify
 
 __all__ = ["sources"]
 
@@ -49,7 +54,7 @@ def _plans_of(t: Term) -> list[Plan]:
         try:
             return [parse_plan(t.value, "<.add_plan>")]
         except AgentSpeakSyntaxError as e:
-            raise ReasoningError("ia_failed", f".add_plan: {e.message}") from None
+            raise ReasoningError(INTERNAL_ACTION, f".add_plan: {e.message}") from None
     raise wrong_argument(
         ".add_plan", f"The term '{jason_text(t)}' can not be used as a plan for .add_plan."
     )
@@ -66,9 +71,10 @@ def sources(p: Plan) -> list[Term]:
 
 
 def _with_sources(p: Plan, srcs: list[Term]) -> Plan:
-    """``p`` with these sources (none written when they are just ``self``)."""
+    """``p`` with these sources, each a ``source(S)`` annotation of its label (Jason's
+    ``Plan.addSource``: ``source(self)`` too; a plan without a label shows no ``self``)."""
     kept = [a for a in p.annots if not _is_source(a)]
-    if srcs != [_SELF]:
+    if p.label is not None or srcs != [_SELF]:
         kept.extend(Struct("source", (s,)) for s in srcs)
     annots = sorted_annots(kept)
     if annots == p.annots:
@@ -115,7 +121,7 @@ def add_plan(call: Call) -> bool:
                 lib = _replace(lib, same, _with_sources(same, [*srcs, source]))
             continue
         if isinstance(p.label, str) and lib.by_label(p.label) is not None:
-            raise ReasoningError("ia_failed", f"There already is a plan with label {p.label}")
+            raise ReasoningError(INTERNAL_ACTION, f"There already is a plan with label {p.label}")
         lib = lib.add(_with_sources(p, [source]), at_end)
     step.plans = lib
     return True
@@ -137,7 +143,7 @@ def _label_name(t: Term, action: str) -> str:
             return parsed.functor
     if type(t) is CodeTerm and isinstance(t.code, Plan) and isinstance(t.code.label, str):
         return t.code.label
-    raise ReasoningError("ia_failed", f"{action}: {jason_text(t)} is not a plan label")
+    raise ReasoningError(INTERNAL_ACTION, f"{action}: {jason_text(t)} is not a plan label")
 
 
 @body_action(".remove_plan")
@@ -170,8 +176,9 @@ def remove_plan(call: Call) -> bool:
 @body_action(".relevant_plans")
 def relevant_plans(call: Call) -> bool:
     """``.relevant_plans({+!g}, L)`` (or ``.relevant_plans("+!g", L)``): ``L`` is the list of
-    plans (as plan terms, their labels without sources) whose trigger unifies with ``+!g``; an
-    optional third argument gets their labels."""
+    plans (as plan terms) whose trigger unifies with ``+!g`` (given a ``source(_)`` when it has
+    no source, as Jason does); an optional third argument gets their labels, annotations
+    included (Jason 3.3 no longer removes the sources: its askHow plan does)."""
     from agentbox.semantics.messages import trigger_in
 
     args = call.args
@@ -182,19 +189,17 @@ def relevant_plans(call: Call) -> bool:
             ".relevant_plans",
             f"first argument '{jason_text(args[0])}' must follow the syntax of a trigger.",
         )
+    lit = trig.literal
+    if type(lit) is Struct and not any(_is_source(a) for a in lit.annots):
+        lit = lit.with_annots(sorted_annots((*lit.annots, Struct("source", (Var("_"),)))))
     found = [
         p
-        for p in call.step.plans.candidates(trig.op, trig.type, trig.literal)
-        if unify(p.literal, trig.literal, {}, call.query) is not None
+        for p in call.step.plans.candidates(trig.op, trig.type, lit)
+        if unify(p.literal, lit, {}, call.query) is not None
     ]
-    # jason/stdlib/relevant_plans.java: the sources are removed (the answer of an askHow)
-    shown = [_with_sources(p.plan, [_SELF]) for p in found]
-    ok = call.bind(1, ListTerm(tuple(CodeTerm(p) for p in shown)))
+    ok = call.bind(1, ListTerm(tuple(CodeTerm(p.plan) for p in found)))
     if ok and len(args) > 2:
-        labels = tuple(
-            Struct(c.name, (), tuple(a for a in p.annots if not _is_source(a)))
-            for c, p in zip(found, shown, strict=True)
-        )
+        labels = tuple(Struct(c.name, (), c.plan.annots) for c in found)
         ok = call.bind(2, ListTerm(labels))
     return ok
 
@@ -217,22 +222,63 @@ def plan_label(call: Call) -> bool:
 def abolish(call: Call) -> bool:
     """``.abolish(b(_))``: remove every belief that unifies with the argument (each removal an
     event ``-b``, as Jason's ``delBel``)."""
-    from agentbox.lang.ast import TriggerOp, TriggerType
-    from agentbox.semantics.state import Event
-
-    pattern = call.args[0] if call.args else None
-    if type(pattern) is not Struct:
-        raise ReasoningError("ia_failed", ".abolish needs a literal")
+    check_arity(".abolish", call.args, 1)
+    pattern = call.args[0]
+    if type(pattern) is not Struct and type(pattern) is not Var:
+        raise wrong_argument(".abolish", "first argument must be a literal or variable.")
     step = call.step
     bb = step.beliefs
-    for item in bb.predicate(pattern.functor, len(pattern.args), pattern.negated, pattern.ns):
-        if type(item) is Struct and unify(pattern, item, {}, call.query) is not None:
+    # a variable (``.abolish(_[source(ag1)])``) stands for any belief (getCandidateBeliefs)
+    items = (
+        bb.predicate(pattern.functor, len(pattern.args), pattern.negated, pattern.ns)
+        if isinstance(pattern, Struct)
+        else tuple(bb)
+    )
+    for item in items:
+        if type(item) is Struct and unify(pattern, item, call.subst, call.query) is not None:
             bb, removed = bb.remove(item)
             if removed is not None:
                 step.removed += (removed,)
                 step.events += (Event(Trigger(TriggerOp.DEL, TriggerType.BELIEF, removed)),)
     step.set_beliefs(bb)
     return True
+
+
+def _assert(call: Call, name: str, at_end: bool) -> bool:
+    """``.asserta``/``.assertz``: add a belief (at the beginning / the end of its predicate),
+    announced as an external event ``+b``, as Jason's ``brf`` and ``updateEvents(result,
+    null)``. Only ``.asserta`` adds ``source(self)`` to a literal without a source: Jason's
+    ``assertz.java`` adds the literal as it is."""
+    check_arity(name, call.args, 1)
+    arg = call.args[0]
+    if not isinstance(arg, Struct):
+        raise wrong_argument(name, "first argument must be a ground literal (or rule).")
+    lit: Struct = arg
+    if not at_end and not has_source(lit):
+        lit = lit.with_annots(sorted_annots((*lit.annots, SOURCE_SELF)))
+    if not lit.ground:
+        renamed = substitute(lit, {n: Var(f"{FRESH}a{k}") for k, n in enumerate(free_vars(lit))})
+        assert isinstance(renamed, Struct)
+        lit = renamed
+    step = call.step
+    bb, added = step.beliefs.add(lit, at_end=at_end)
+    step.set_beliefs(bb)
+    if added is not None:
+        step.added += (added,)
+        step.events += (Event(Trigger(TriggerOp.ADD, TriggerType.BELIEF, added)),)
+    return True
+
+
+@body_action(".asserta")
+def asserta(call: Call) -> bool:
+    """``.asserta(b)``: add ``b`` at the beginning of the belief base, as ``+b``."""
+    return _assert(call, ".asserta", at_end=False)
+
+
+@body_action(".assertz")
+def assertz(call: Call) -> bool:
+    """``.assertz(b)``: add ``b`` at the end of the belief base, as ``+>b``."""
+    return _assert(call, ".assertz", at_end=True)
 
 
 @body_action(".list_plans")
@@ -281,7 +327,7 @@ def include(call: Call) -> bool:
     try:
         program = parse_program(text, here)
     except AgentSpeakSyntaxError as e:
-        raise ReasoningError("ia_failed", f".include: {e.message}") from None
+        raise ReasoningError(INTERNAL_ACTION, f".include: {e.message}") from None
     step = call.step
     clauses: list[Struct | Rule] = []
     goals: list[Struct] = []
@@ -292,7 +338,7 @@ def include(call: Call) -> bool:
         elif isinstance(item, Goal):
             goals.append(item.literal)
         elif isinstance(item, Plan):
-            lib = lib.add(item)
+            lib = lib.add(labelled_plan(item))
     step.plans = lib
     bb, events = add_clauses(step.beliefs, clauses, goals, step.query)
     step.set_beliefs(bb)

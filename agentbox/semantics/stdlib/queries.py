@@ -1,4 +1,5 @@
-"""All the answers of a query: ``.findall``, ``.setof``, ``.count`` (also a function).
+"""All the answers of a query: ``.findall``, ``.setof``, ``.count`` (also a function); and
+whether it has one: ``.eval``.
 
 The query is a formula with the syntax of a plan context (``a(X) & X > 2``, ``not b``,
 ``.member(X,L)``...), answered over the belief base and rules in Jason's order with the
@@ -9,7 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from agentbox.lang.ast import BinOp, ListTerm, Number, String, Term, UnaryMinus
+from agentbox.lang.ast import BinOp, ListTerm, Number, String, Term, UnaryMinus, atom
 from agentbox.semantics.logic import Query, solve
 from agentbox.semantics.stdlib.collections import sorted_unique
 from agentbox.semantics.stdlib.registry import function, internal_action
@@ -77,3 +78,19 @@ def count_fn(args: tuple[Term, ...], q: Query) -> Term:
     """``.count(Q)`` in an expression: the number of answers to query Q, which may have free
     variables (``N = .count(b(_))``)."""
     return Number(_count(_formula(".count", args[0], {}, "first"), {}, q))
+
+
+_TRUE = atom("true")
+_FALSE = atom("false")
+
+
+@internal_action(".eval")
+def eval_(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
+    """``.eval(?B, +Q)``: B is ``true`` when query Q has an answer, else ``false``
+    (``.eval(X, 3<5 & not 4+2<3)`` gives ``true``); Q's bindings are not kept
+    (jason/stdlib/eval.java)."""
+    check_arity(".eval", args, 2)
+    formula = _formula(".eval", args[1], s, "second")
+    holds = next(iter(solve(formula, s, q)), None) is not None
+    found = unify(args[0], _TRUE if holds else _FALSE, s, q)
+    return iter(()) if found is None else iter((found,))

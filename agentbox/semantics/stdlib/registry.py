@@ -31,7 +31,7 @@ from collections.abc import Callable, Iterator
 from typing import Any, TypeVar
 
 from agentbox.lang.ast import Term
-from agentbox.semantics.errors import ReasoningError
+from agentbox.semantics.errors import UNKNOWN, ReasoningError
 
 __all__ = [
     "BODY_ACTIONS",
@@ -68,14 +68,14 @@ def internal_action(*names: str) -> Callable[[F], F]:
 
 def _as_reasoning_error(name: str, e: Exception) -> ReasoningError:
     """An action's unexpected exception as the failure Jason makes of it (its TransitionSystem
-    turns any exception of an internal action into ``ia_failed``): too few arguments as
+    gives an exception other than a JasonException ``error(unknown)``): too few arguments as
     Jason's ``wrong_arguments``."""
     if isinstance(e, IndexError):
         return ReasoningError(
             "wrong_arguments",
             f"The internal action '{name}' has not received the required number of argument(s).",
         )
-    return ReasoningError("ia_failed", f"{name}: {type(e).__name__}: {e}")
+    return ReasoningError(UNKNOWN, f"{name}: {type(e).__name__}: {e}")
 
 
 def _guarded_query(name: str, fn: Callable[..., Iterator[Any]]) -> Callable[..., Iterator[Any]]:

@@ -21,7 +21,7 @@ from collections.abc import Iterator
 from agentbox.lang.ast import ListTerm, Number, Struct, Term, Var, atom
 from agentbox.lang.printer import format_term
 from agentbox.semantics.dependencies import Reads, reads
-from agentbox.semantics.errors import ReasoningError
+from agentbox.semantics.errors import INTERNAL_ACTION, ReasoningError
 from agentbox.semantics.logic import Query, solve, solve_first
 from agentbox.semantics.stdlib.registry import internal_action
 from agentbox.semantics.terms import Subst, resolve, unify
@@ -40,7 +40,7 @@ _MAX_ROUTES = 4096
 def _number(t: Term, what: str) -> float:
     if type(t) is Number:
         return t.value
-    raise ReasoningError("ia_failed", f"box.a_star: {what} is {format_term(t)}, not a number")
+    raise ReasoningError(INTERNAL_ACTION, f"box.a_star: {what} is {format_term(t)}, not a number")
 
 
 @internal_action("box.a_star")
@@ -48,12 +48,12 @@ def a_star(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     """A* from ``args[0]`` to ``args[1]`` over ``suc/4`` and ``h/3`` (see the module)."""
     if len(args) != 4:
         raise ReasoningError(
-            "ia_failed", "box.a_star needs four arguments: Start, Goal, Solution, Cost"
+            INTERNAL_ACTION, "box.a_star needs four arguments: Start, Goal, Solution, Cost"
         )
     start = resolve(args[0], s, q)
     goal = resolve(args[1], s, q)
     if not start.ground or not goal.ground:
-        raise ReasoningError("ia_failed", "box.a_star needs a start and a goal with values")
+        raise ReasoningError(INTERNAL_ACTION, "box.a_star needs a start and a goal with values")
 
     read = reads(q.beliefs, _SEARCH_RULES)
     key = (start, goal, tuple(id(items) for _, items in read)) if read is not None else None
@@ -82,7 +82,7 @@ def _search(start: Term, goal: Term, q: Query) -> tuple[Term, Term] | None:
         answer = solve_first(Struct("h", (state, goal, _H)), {}, q)
         if answer is None:
             raise ReasoningError(
-                "ia_failed",
+                INTERNAL_ACTION,
                 f"box.a_star: no heuristic h({format_term(state)}, {format_term(goal)}, H)",
             )
         return _number(resolve(_H, answer, q), "the heuristic")

@@ -16,8 +16,8 @@ from __future__ import annotations
 import re
 from collections.abc import Callable, Iterator
 
-from agentbox.lang.ast import Number, String, Term
-from agentbox.semantics.errors import ReasoningError
+from agentbox.lang.ast import Number, String, Term, Var
+from agentbox.semantics.errors import INTERNAL_ACTION, UNKNOWN, ReasoningError
 from agentbox.semantics.logic import Query
 from agentbox.semantics.stdlib.registry import internal_action
 from agentbox.semantics.stdlib.terms import (
@@ -39,22 +39,51 @@ def _text(t: Term) -> str:
 def substring(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     """``.substring(+Sub, +S)``: the text of Sub occurs in the text of S.
     ``.substring(+Sub, +S, ?P)``: P is a position (from 0) where it occurs; backtracks over
-    every occurrence in order (``.substring("a","abbacca",X)`` gives 0, 3, 6)."""
-    check_arity(".substring", args, 2, 3)
-    sub = _text(resolve(args[0], s, q))
-    whole = _text(resolve(args[1], s, q))
+    every occurrence in order (``.substring("a","abbacca",X)`` gives 0, 3, 6); a fourth
+    argument is then the position of the occurrence's last character.
+    ``.substring(-Sub, +S, +Start)`` and ``.substring(-Sub, +S, +Start, +End)``: Sub is the
+    text of S from Start (to End, excluded); with the second argument free and the first
+    bound, the other way round (``.substring("abcdef", X, 2, 4)`` gives ``"cd"``), as
+    jason/stdlib/substring.java."""
+    check_arity(".substring", args, 2, 4)
+    a = [resolve(x, s, q) for x in args]
+    sub, whole = _text(a[0]), _text(a[1])
     if len(args) == 2:
         return iter((s,)) if sub in whole else iter(())
-    return _occurrences(sub, whole, args[2], s, q)
+    start = a[2]
+    if start.ground and type(start) is Number:
+        for free, text in ((0, whole), (1, sub)):
+            if type(a[free]) is Var:
+                end = a[3] if len(a) == 4 and type(a[3]) is Number else None
+                part = _slice(text, int(start.value), len(text) if end is None else int(end.value))
+                return _one(unify(args[free], String(part), s, q))
+    return _occurrences(sub, whole, args[2], args[3] if len(args) == 4 else None, s, q)
 
 
-def _occurrences(sub: str, whole: str, pos: Term, s: Subst, q: Query) -> Iterator[Subst]:
+def _slice(text: str, start: int, end: int) -> str:
+    """Java's ``String.substring(start, end)``, which rejects indices out of the text."""
+    if not 0 <= start <= end <= len(text):
+        raise ReasoningError(
+            UNKNOWN, f".substring: begin {start}, end {end}, length {len(text)} (out of range)"
+        )
+    return text[start:end]
+
+
+def _one(s1: Subst | None) -> Iterator[Subst]:
+    return iter(()) if s1 is None else iter((s1,))
+
+
+def _occurrences(
+    sub: str, whole: str, pos: Term, last: Term | None, s: Subst, q: Query
+) -> Iterator[Subst]:
     i = 0
     while i < len(whole):
         i = whole.find(sub, i)
         if i < 0:
             return
         s1 = unify(pos, Number(i), s, q)
+        if s1 is not None and last is not None:
+            s1 = unify(last, Number(i - 1 + len(sub)), s1, q)
         if s1 is not None:
             yield s1
         i += 1
@@ -125,11 +154,11 @@ def replace(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
         pattern = re.compile(old)
     except re.error as e:
         raise ReasoningError(
-            "ia_failed", f".replace: '{old}' is not a valid regular expression: {e}"
+            INTERNAL_ACTION, f".replace: '{old}' is not a valid regular expression: {e}"
         ) from None
     try:
         result = pattern.sub(java_replacement(new), _text(a[0]))
     except (IndexError, re.error) as e:
-        raise ReasoningError("ia_failed", f".replace: bad replacement '{new}': {e}") from None
+        raise ReasoningError(INTERNAL_ACTION, f".replace: bad replacement '{new}': {e}") from None
     s1 = unify(String(result), args[3], s, q)
     return iter(()) if s1 is None else iter((s1,))

@@ -15,7 +15,7 @@ from collections.abc import Iterator
 
 from agentbox.lang.ast import CodeTerm, ListTerm, Number, Rule, String, Struct, Term, Var, atom
 from agentbox.lang.printer import jason_text
-from agentbox.semantics.errors import ReasoningError
+from agentbox.semantics.errors import INTERNAL_ACTION, ReasoningError
 from agentbox.semantics.logic import Query
 from agentbox.semantics.stdlib.registry import internal_action
 from agentbox.semantics.terms import Subst, resolve, unify
@@ -94,7 +94,7 @@ def object_kind(t: Term) -> str | None:
     return None
 
 
-_OBJECT_FUNCTORS = {"$set": "set", "$queue": "queue", "$map": "map"}
+_OBJECT_FUNCTORS = {"'$set'": "set", "'$queue'": "queue", "'$map'": "map"}
 
 
 def is_atom(t: Term) -> bool:
@@ -259,13 +259,13 @@ def term2string(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
             parsed = parse_term(source)
         except AgentSpeakSyntaxError as e:
             raise ReasoningError(
-                "ia_failed", f'.term2string: "{source}" is not a term: {e.message}'
+                INTERNAL_ACTION, f'.term2string: "{source}" is not a term: {e.message}'
             ) from None
         s1 = unify(t, parsed, s, q)
         if s1 is not None:
             yield s1
         return
-    raise ReasoningError("ia_failed", "invalid case of term2string")
+    raise ReasoningError(INTERNAL_ACTION, "invalid case of term2string")
 
 
 # ---- name spaces ------------------------------------------------------------------------------

@@ -10,6 +10,7 @@ from agentbox.lang.ast import CodeTerm
 from agentbox.lang.printer import format_term
 from agentbox.runtime import Agent, Runner, RunOptions
 from agentbox.semantics.state import Message
+from agentbox.semantics.stdlib.plans import sources
 from tests.semantics.harness import Run
 from tests.semantics.stdlib.helpers import body, failure
 
@@ -32,6 +33,13 @@ class System:
 
     def plans(self, name: str) -> list[str]:
         return [format_term(CodeTerm(p)) for p in self.agents[name].plans]
+
+    def labels(self, name: str) -> list[tuple[str | None, list[str]]]:
+        """Each plan's label and sources."""
+        return [
+            (p.label if isinstance(p.label, str) else None, [format_term(t) for t in sources(p)])
+            for p in self.agents[name].plans
+        ]
 
 
 def sent(r: Run) -> list[Message]:
@@ -70,8 +78,9 @@ def test_tell_with_a_fourth_argument_is_a_reply_to_that_message() -> None:
     # send.java: "(un)tell ... with 4 args is a reply to" the message identifier given
     (m,) = sent(body(".send(bob, tell, v(1), mid42)"))
     assert (m.ilf, m.in_reply_to) == ("tell", "mid42")
+    # an error the action throws is Jason's JasonException: error(internal_action)
     assert failure(".send(bob, tell, v(1), f(x))") == (
-        "ia_failed",
+        "internal_action",
         "The Message ID ('f(x)') parameter of .send is not an atom!",
     )
 
@@ -90,9 +99,9 @@ def test_wrong_arguments_of_send() -> None:
     kind, message = failure(".send(bob, tell)")
     assert kind == "wrong_arguments" and "From 3 to 5 arguments are expected" in message
     kind, message = failure(".send(bob, propose, v)")
-    assert kind == "ia_failed" and message.startswith(".send: unknown performative propose")
+    assert kind == "internal_action" and message.startswith(".send: unknown performative propose")
     assert failure(".send(bob, askOne, v(X), A, soon)") == (
-        "ia_failed",
+        "internal_action",
         "The 5th parameter of .send must be a number (timeout) and not 'soon'!",
     )
 
@@ -344,25 +353,35 @@ def test_tell_how_adds_plans_given_as_text_or_plan_terms() -> None:
         ),
         ("b", ""),
     )
-    assert s.plans("b") == ["{ @hp +!h <- .print(hi) }", "{ @hq +!h2 <- .print(h2) }"]
+    # Jason's kqmlPlans add them with .add_plan(P, Sender): the sender is their source
+    assert s.labels("b") == [("hp", ["a"]), ("hq", ["a"])]
     assert s.out == ["[b] hi"]
 
 
 def test_tell_how_of_text_that_is_no_plan_adds_nothing_and_the_receiver_goes_on() -> None:
+    """Jason's kqmlPlans: the .add_plan fails, and the kqmlError plan prints why."""
     s = System(
         ("a", '!g. +!g <- .send(b, tellHow, "+!h <- .print(("); .send(b, achieve, k).'),
         ("b", "+!k <- .print(still_here)."),
     )
-    assert s.plans("b") == ["{ +!k <- .print(still_here) }"]
-    assert s.out == ["[b] still_here"]
+    assert s.labels("b") == [(None, ["self"])]
+    assert s.out[0] == "[b] still_here"
+    assert s.out[1].startswith("[b] Communication error -- ") and len(s.out) == 2
 
 
 def test_untell_how_removes_the_plan_with_that_label() -> None:
+    """Jason's kqmlPlans: ``.remove_plan(Label, Sender)`` takes only the sender's source away,
+    so a plan the receiver has of its own stays."""
+    s = System(
+        ("a", '!g. +!g <- .send(b, tellHow, "@hr +!h <- .print(told)."); .send(b, untellHow, hr).'),
+        ("b", "@hp +!h <- .print(hi). @hq +!h <- .print(other)."),
+    )
+    assert s.labels("b") == [("hp", ["self"]), ("hq", ["self"])]
     s = System(
         ("a", "!g. +!g <- .send(b, untellHow, hp)."),
         ("b", "@hp +!h <- .print(hi). @hq +!h <- .print(other)."),
     )
-    assert s.plans("b") == ["{ @hq +!h <- .print(other) }"]
+    assert s.labels("b") == [("hp", ["self"]), ("hq", ["self"])]
 
 
 def test_ask_how_binds_the_relevant_plans() -> None:
@@ -379,7 +398,7 @@ def test_ask_how_without_an_answer_variable_adds_the_plans() -> None:
         ("a", '!g. +!g <- .send(b, askHow, "+!h(_)"); .wait(5); !h(7).'),
         ("b", "@k +!h(X) <- .print(X). +!z <- true."),
     )
-    assert s.plans("a")[-1] == "{ @k +!h(X) <- .print(X) }"
+    assert s.labels("a")[-1] == ("k", ["b"])  # told by b (Jason's .add_plan(P, Sender))
     assert s.out == ["[a] 7"]
 
 

@@ -335,10 +335,11 @@ class TestFailGoal:
         assert r.outputs == ["g_failed", "after"]
         assert r.final.idle()
 
-    def test_the_failure_event_has_ia_failed_annotations(self) -> None:
-        # agentbox difference: Jason's -!g event has only the literal given (no annotations)
-        r = run('!g.\n+!g <- .fail_goal(g).\n-!g[error(E), error_msg(M)] <- .print(E, " ", M).\n')
-        assert r.outputs == ["ia_failed .fail_goal(g)"]
+    def test_the_failure_event_has_no_error_annotations(self) -> None:
+        """jason/stdlib/fail_goal.java: the ``-!g`` event has the goal's literal only
+        (``addAnnotsToFailEvent`` adds nothing), so a plan ``-!g[error(E)]`` is not applicable."""
+        r = run("!g.\n+!g <- .fail_goal(g).\n-!g[error(E)] <- .print(E).\n-!g <- .print(failed).\n")
+        assert r.outputs == ["failed"]
 
     def test_without_a_failure_plan_the_intention_is_dropped(self) -> None:
         r = run("!main.\n+!main <- !g; .print(never_main).\n+!g <- .fail_goal(g); .print(no).\n")
@@ -388,8 +389,9 @@ class TestFailGoal:
 
 class TestFail:
     """``fail.java``: the intention fails (the IA returns false: ``error(ia_failed)``, empty
-    ``error_msg``); with arguments, they describe the error (``error_msg(M)`` the message,
-    "fail" by default)."""
+    ``error_msg``); with arguments it throws a JasonException (``error(internal_action)``,
+    probe p01), ``error_msg(M)`` gives the message ("fail" by default) and every other argument
+    is one more annotation."""
 
     def test_without_arguments_fails_with_ia_failed(self) -> None:
         r = run(
@@ -410,10 +412,18 @@ class TestFail:
             '-!g[error(E), error_msg(M), code(C)] <- .print(E, "|", M, "|", C).\n'
         )
         # Jason's fail.java: every argument is an annotation, so code(c) replaces the default
-        assert r.outputs == ["my_err|it broke|c"]
+        # code(...); error(my_err) is one more error annotation beside error(internal_action),
+        # which comes first in the standard order
+        assert r.outputs == ["internal_action|it broke|c"]
 
-    def test_error_names_the_error_and_the_message_is_fail(self) -> None:
-        assert failure(".fail(error(my_err))") == ("my_err", "fail")
+    def test_an_error_argument_is_one_more_error_annotation(self) -> None:
+        assert failure(".fail(error(my_err))") == ("internal_action", "fail")
+        r = run("!g.\n+!g <- .fail(error(my_err)).\n-!g[error(my_err)] <- .print(mine).\n")
+        assert r.outputs == ["mine"]
+
+    def test_arguments_make_it_internal_action(self) -> None:
+        r = run("!g.\n+!g <- .fail(why(testing)).\n-!g[error(E), why(W)] <- .print(E, W).\n")
+        assert r.outputs == ["internal_actiontesting"]
 
     def test_in_a_context_the_plan_is_not_applicable(self) -> None:
         program = "+!h : .fail <- .print(no).\n+!h <- .print(yes).\n"
@@ -549,22 +559,23 @@ class TestSuspendResume:
             '       .print(R1, " ", R2, " ", R3);\n'
             "       if (.suspended(k, _)) { .print(wrong) } else { .print(k_runs) }.\n"
         )
-        # the reason of an action is the string "act", as Jason's
-        assert r.outputs == ["suspended wait act", "k_runs"]
+        # jason/stdlib/suspended.java: an action's reason is the atom act; wait.java names its
+        # intention wait(Id)[time(Ms)]; suspend.java's reason is suspend_ia
+        assert r.outputs == ["suspend_ia wait(2)[time(10000)] act", "k_runs"]
 
     def test_suspended_only_considers_goals(self) -> None:
         r = run(
             "!g. !k.\n+!g <- +b; .print(g).\n+b <- .suspend.\n"
             "+!k <- .print(k0); if (.suspended(b, _)) { .print(wrong) }; .suspended(g, R); .print(R).\n"
         )
-        assert r.outputs == ["k0", "suspended"]
+        assert r.outputs == ["k0", "suspend_ia"]
 
     def test_the_state_of_a_suspended_intention(self) -> None:
         r = run(
             "!g. !k.\n+!g <- .suspend.\n"
             '+!k <- .print(k0); .intention(I, suspended, [im(_, T, _, _)]); .print(I, " ", T).\n'
         )
-        assert r.outputs == ["k0", "0 { +!g[source(self)] }"]
+        assert r.outputs == ["k0", "1 { +!g[source(self)] }"]  # Jason numbers from 1
 
 
 # ---- .desire, .intend ------------------------------------------------------------------------------
@@ -621,7 +632,8 @@ class TestIntention:
     """``intention.java``: ``.intention(Id, State[, Stack[, current]])`` over every intention
     (``Circumstance.getAllIntentions``: the one of the selected event, the selected one, events,
     PA, PI, running); the stack from the top down, each ``im(Label, {Trigger}, {Body}, Map)``
-    (``IntendedMeans.getAsTerm``)."""
+    (``IntendedMeans.getAsTerm``). Identifiers count from 1, as Jason's (agentbox's own
+    identifiers, from 0, plus one)."""
 
     def test_the_current_intention_is_running_with_its_stack_from_the_top(self) -> None:
         r = run(
@@ -630,7 +642,7 @@ class TestIntention:
             '          .print(I, " ", S); .print(T1, " ", M1); .print(T2, " ", B2, " ", M2).\n'
         )
         assert r.outputs == [
-            "0 running",
+            "1 running",
             '{ +!h(5)[source(self)] } [map("A",5)]',
             '{ +!g[source(self)] } { !h(5) } [map("X",5)]',
         ]
@@ -639,32 +651,33 @@ class TestIntention:
         r = stalled(
             "!a. !k.\n+!a <- act(1).\n+!k <- .findall(I/S, .intention(I, S), L); .print(L).\n"
         )
-        assert r.outputs == ["[(1/running),(0/waiting[action(act(1))])]"]
+        assert r.outputs == ["[(2/running),(1/waiting[action(act(1))])]"]
 
     def test_the_state_of_an_intention_in_a_wait(self) -> None:
-        r = run("!w. !k.\n+!w <- .wait(100).\n+!k <- .print(k0); .intention(0, S); .print(S).\n")
-        assert r.outputs == ["k0", "waiting[reason(wait)]"]
+        r = run("!w. !k.\n+!w <- .wait(100).\n+!k <- .print(k0); .intention(1, S); .print(S).\n")
+        # intention.java: waiting[reason(R)], R the reason .suspended gives (wait.java's)
+        assert r.outputs == ["k0", "waiting[reason(wait(1)[time(100)])]"]
 
     def test_every_intention_the_current_first(self) -> None:
         r = stalled(
             "!a. !w. !k.\n+!a <- act.\n+!w <- .wait(10000).\n"
             "+!k <- .findall(I, .intention(I, _), L); .print(L).\n"
         )
-        assert r.outputs == ["[2,0,1]"]
+        assert r.outputs == ["[3,1,2]"]
 
     def test_current_names_only_the_running_intention(self) -> None:
         r = run(
             "!a. !b.\n+!a <- .print(a); .print(a).\n"
             "+!b <- .findall(I, .intention(I, _, _, current), L); .print(L).\n"
         )
-        assert r.outputs == ["a", "a", "[1]"]
+        assert r.outputs == ["a", "a", "[2]"]
 
     def test_in_a_context_current_is_the_intention_that_posted_the_event(self) -> None:
         r = run(
             "!g.\n+!g <- !h.\n"
             '+!h : .intention(I, _, [im(_, T, _, _)], current) <- .print(I, " ", T).\n'
         )
-        assert r.outputs == ["0 { +!g[source(self)] }"]
+        assert r.outputs == ["1 { +!g[source(self)] }"]
 
     def test_a_wrong_number_of_arguments_is_an_error(self) -> None:
         assert failure(".intention(I)")[0] == "wrong_arguments"
@@ -675,7 +688,7 @@ class TestIntention:
             "+!h <- .current_intention(intention(I, [im(_, T1, _, _), im(_, T2, _, _)]));\n"
             '       .print(I, " ", T1, " ", T2).\n'
         )
-        assert r.outputs == ["0 { +!h[source(self)] } { +!g[source(self)] }"]
+        assert r.outputs == ["1 { +!h[source(self)] } { +!g[source(self)] }"]
 
 
 # ---- .stopMAS --------------------------------------------------------------------------------------

@@ -132,8 +132,9 @@ class TestPrintf:
             "Wrong argument for internal action '.printf': first argument must be a string (the "
             "format)",
         )
+        # thrown, as Jason's JasonException: error(internal_action)
         assert failure('.printf("%d", 2.5)') == (
-            "ia_failed",
+            "internal_action",
             ".printf: '%d' needs an integer: Jason gives Java 2.5 as a java.lang.Float",
         )
         kind, message = failure(".printf")

@@ -144,13 +144,14 @@ class TestNth:
         assert ask('.nth(1,"abc",X)', "X") == ['"b"']
 
     def test_out_of_bounds(self) -> None:
+        # nth.java throws a JasonException: error(internal_action) (probe p01)
         e = error(".nth(5,[a,b,c],X)")
-        assert e.kind == "ia_failed"
+        assert e.kind == "internal_action"
         assert e.message == "nth: index 5 is out of bounds (3)"
 
     def test_out_of_bounds_fails_the_plan(self) -> None:
         kind, message = failure(".nth(5,[a,b,c],X)")
-        assert (kind, message) == ("ia_failed", "nth: index 5 is out of bounds (3)")
+        assert (kind, message) == ("internal_action", "nth: index 5 is out of bounds (3)")
 
     def test_argument_types(self) -> None:
         e = error(".nth(a,[a],X)")
@@ -167,8 +168,12 @@ class TestNth:
 
 class TestMaxMinSort:
     def test_max(self) -> None:
+        """Jason 3.3 orders atoms and structures by functor first (``Atom.compareTo``; probe
+        p03_standard_order: ``.max([3,a,"s",[1],f(x)])`` is ``f(x)``). This test used to follow
+        the older order of Jason's ``.max`` documentation, where f(10) was greatest."""
         assert ask(".max([c,a,b],X)", "X") == ["c"]
-        assert ask(".max([b,c,10,g,f(10),5,f(4)],X)", "X") == ["f(10)"]
+        assert ask(".max([b,c,10,g,f(10),5,f(4)],X)", "X") == ["g"]
+        assert ask('.max([3,a,"s",[1],f(x)],X)', "X") == ["f(x)"]
         assert not holds(".max([3,2,5],2)")
         assert holds(".max([3,2,5],5)")
         assert not holds(".max([],X)")
@@ -185,9 +190,13 @@ class TestMaxMinSort:
         )
 
     def test_sort(self) -> None:
+        """The standard order of Jason 3.3 (``Atom.compareTo``, ``ListTermImpl``; probe
+        p03_standard_order): numbers, strings, lists, then atoms and structures by functor,
+        arguments, arity. This test used to expect the older order of Jason's ``.sort``
+        documentation (structures by arity, lists last)."""
         assert ask(".sort([c,a,b],X)", "X") == ["[a,b,c]"]
         assert ask(".sort([b,c,10,g,casa,f(10),[3,4],5,[3,10],f(4)],X)", "X") == [
-            "[5,10,b,c,casa,g,f(4),f(10),[3,4],[3,10]]"
+            "[5,10,[3,4],[3,10],b,c,casa,f(4),f(10),g]"
         ]
         assert holds(".sort([3,2,5],[2,3,5])")
         assert not holds(".sort([3,2,5],[a,b,c])")

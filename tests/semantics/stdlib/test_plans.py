@@ -1,14 +1,25 @@
 """Plans at run time (``.add_plan``, ``.remove_plan``, ``.relevant_plans``, ``.plan_label``)
-and ``.abolish``, against Jason's ``jason/stdlib`` classes and its ``PlanLibrary``."""
+and ``.abolish``, against Jason's ``jason/stdlib`` classes and its ``PlanLibrary``.
+
+As Jason's PlanLibrary.add, a labelled plan of the program has ``source(self)`` and
+``url("file.asl")`` annotations, one added at run time its source (``self`` too); a plan term
+shows no context ``true`` (Plan.setContext). Probe p10 pins both."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from agentbox.lang.ast import CodeTerm
+from agentbox.lang.ast import CodeTerm, Struct
+from agentbox.lang.parser import parse_term
 from agentbox.lang.printer import format_term
 from tests.semantics.harness import Run, run
 from tests.semantics.stdlib.helpers import body, failure, prints
+
+
+def parse_literal(text: str) -> Struct:
+    t = parse_term(text)
+    assert type(t) is Struct
+    return t
 
 
 def plans(r: Run) -> list[str]:
@@ -20,12 +31,12 @@ def plans(r: Run) -> list[str]:
 class TestAddPlan:
     def test_adds_a_plan_term_at_the_end(self) -> None:
         r = body(".add_plan({+!h : true <- .print(new)}); !h", "+!h : false <- .print(old).")
-        assert plans(r) == ["{ +!h : false <- .print(old) }", "{ +!h : true <- .print(new) }"]
+        assert plans(r) == ["{ +!h : false <- .print(old) }", "{ +!h <- .print(new) }"]
         assert r.outputs == ["new"]  # the added plan is used at once
 
     def test_adds_a_plan_given_as_text(self) -> None:
         r = body('.add_plan("@p1 +b(X) : X > 1 <- .print(X)."); +b(2)')
-        assert plans(r) == ["{ @p1 +b(X) : X > 1 <- .print(X) }"]
+        assert plans(r) == ["{ @p1[source(self)] +b(X) : X > 1 <- .print(X) }"]
         assert r.outputs == ["2"]
 
     def test_at_the_beginning_it_is_chosen_first(self) -> None:
@@ -36,12 +47,18 @@ class TestAddPlan:
     def test_a_list_at_the_beginning_ends_up_in_reverse_order(self) -> None:
         # add_plan.java adds the members one by one, each at the beginning
         r = body(".add_plan([{@a +!h <- .print(a)}, {@b +!h <- .print(b)}], self, begin); !h")
-        assert plans(r)[:2] == ["{ @b +!h <- .print(b) }", "{ @a +!h <- .print(a) }"]
+        assert plans(r)[:2] == [
+            "{ @b[source(self)] +!h <- .print(b) }",
+            "{ @a[source(self)] +!h <- .print(a) }",
+        ]
         assert r.outputs == ["b"]
 
     def test_a_list_at_the_end_keeps_its_order(self) -> None:
         r = body(".add_plan([{@a +!h <- .print(a)}, {@b +!h <- .print(b)}]); !h")
-        assert plans(r) == ["{ @a +!h <- .print(a) }", "{ @b +!h <- .print(b) }"]
+        assert plans(r) == [
+            "{ @a[source(self)] +!h <- .print(a) }",
+            "{ @b[source(self)] +!h <- .print(b) }",
+        ]
         assert r.outputs == ["a"]
 
     def test_the_source_annotates_the_label(self) -> None:
@@ -59,13 +76,13 @@ class TestAddPlan:
 
     def test_a_plan_of_the_program_is_from_self(self) -> None:
         r = body(".add_plan({+!h <- .print(x)}, bob)", "@k +!h <- .print(x).")
-        assert plans(r) == ["{ @k[source(bob),source(self)] +!h <- .print(x) }"]
+        assert plans(r) == ['{ @k[source(bob),source(self),url("test.asl")] +!h <- .print(x) }']
         r = body(".add_plan({+!h <- .print(x)})", "@k +!h <- .print(x).")
-        assert plans(r) == ["{ @k +!h <- .print(x) }"]
+        assert plans(r) == ['{ @k[source(self),url("test.asl")] +!h <- .print(x) }']
 
     def test_a_label_already_used_by_another_plan_is_an_error(self) -> None:
         assert failure(".add_plan({@k +!h <- .print(z)})", "@k +!h <- true.") == (
-            "ia_failed",
+            "internal_action",  # thrown: Jason's JasonException
             "There already is a plan with label k",
         )
 
@@ -76,7 +93,7 @@ class TestAddPlan:
             "plan for .add_plan.",
         )
         kind, message = failure('.add_plan("+!h <- ")')
-        assert kind == "ia_failed" and message.startswith(".add_plan: ")
+        assert kind == "internal_action" and message.startswith(".add_plan: ")
         kind, message = failure(".add_plan")
         assert kind == "wrong_arguments" and "From 1 to 3 arguments are expected" in message
 
@@ -84,18 +101,18 @@ class TestAddPlan:
 class TestRemovePlan:
     def test_removes_the_plan_with_that_label(self) -> None:
         r = body(".remove_plan(a); !h", "@a +!h <- .print(a). @b +!h <- .print(b).")
-        assert plans(r) == ["{ @b +!h <- .print(b) }"]
+        assert plans(r) == ['{ @b[source(self),url("test.asl")] +!h <- .print(b) }']
         assert r.outputs == ["b"]
 
     def test_a_list_of_labels_and_the_book_s_at_sign_text(self) -> None:
         r = body(
             '.remove_plan([a, "@b"])', "@a +!h <- .print(a). @b +!h <- .print(b). @c +!h <- true."
         )
-        assert plans(r) == ["{ @c +!h }"]
+        assert plans(r) == ['{ @c[source(self),url("test.asl")] +!h }']
 
     def test_an_unknown_label_changes_nothing(self) -> None:
         r = body(".remove_plan(zz); .print(ok)", "@a +!h <- true.")
-        assert (plans(r), r.outputs) == (["{ @a +!h }"], ["ok"])
+        assert (plans(r), r.outputs) == (['{ @a[source(self),url("test.asl")] +!h }'], ["ok"])
 
     def test_only_the_given_source_is_removed(self) -> None:
         # remove_plan.java: .remove_plan(l1) removes l1[source(self)]; a plan from bob stays
@@ -109,10 +126,13 @@ class TestRemovePlan:
 
     def test_a_plan_with_another_source_stays(self) -> None:
         r = body(".add_plan({+!h <- .print(x)}, bob); .remove_plan(k)", "@k +!h <- .print(x).")
-        assert plans(r) == ["{ @k[source(bob)] +!h <- .print(x) }"]
+        assert plans(r) == ['{ @k[source(bob),url("test.asl")] +!h <- .print(x) }']
 
     def test_a_term_that_is_no_label_is_an_error(self) -> None:
-        assert failure(".remove_plan(3)") == ("ia_failed", ".remove_plan: 3 is not a plan label")
+        assert failure(".remove_plan(3)") == (
+            "internal_action",
+            ".remove_plan: 3 is not a plan label",
+        )
 
 
 class TestRelevantPlans:
@@ -120,11 +140,11 @@ class TestRelevantPlans:
 
     def test_lists_the_plans_whose_trigger_unifies_and_their_labels(self) -> None:
         assert prints(".relevant_plans({+!h(2)}, L, N); .print(L); .print(N)", self.program) == [
-            "[{ @a[atomic] +!h(X) <- .print(a) }]",
-            "[a[atomic]]",
+            '[{ @a[atomic,source(self),url("test.asl")] +!h(X) <- .print(a) }]',
+            '[a[atomic,source(self),url("test.asl")]]',
         ]
         assert prints(".relevant_plans({+!h(_)}, _, N); .print(N)", self.program) == [
-            "[a[atomic],b]"
+            '[a[atomic,source(self),url("test.asl")],b[source(self),url("test.asl")]]'
         ]
 
     def test_a_trigger_as_text(self) -> None:
@@ -133,10 +153,11 @@ class TestRelevantPlans:
     def test_no_relevant_plan_is_the_empty_list(self) -> None:
         assert prints(".relevant_plans({-!h(_)}, L); .print(L)", self.program) == ["[]"]
 
-    def test_the_sources_are_left_out(self) -> None:
-        # relevant_plans.java: "remove sources (this IA is used for communication)"
+    def test_the_sources_are_kept(self) -> None:
+        # relevant_plans.java (Jason 3.3): the sources stay ("moved to the kqmlPlans that
+        # answer askHow")
         out = prints(".add_plan({@k +!j <- true}, bob); .relevant_plans({+!j}, L, N); .print(L, N)")
-        assert out == ["[{ @k +!j <- true }][k]"]
+        assert out == ["[{ @k[source(bob)] +!j <- true }][k[source(bob)]]"]
 
     def test_the_removal_of_every_plan_of_a_goal(self) -> None:
         r = body(".relevant_plans({+!h(_)}, _, L); .remove_plan(L)", self.program)
@@ -153,7 +174,7 @@ class TestRelevantPlans:
 class TestPlanLabel:
     def test_gives_the_plan_term_of_a_label(self) -> None:
         out = prints(".plan_label(P, b); .print(P)", "@a +!h <- true.\n@b +!h : x <- .print(b).")
-        assert out == ["{ @b +!h : x <- .print(b) }"]
+        assert out == ['{ @b[source(self),url("test.asl")] +!h : x <- .print(b) }']
 
     def test_fails_for_a_label_of_no_plan(self) -> None:
         r = body(".plan_label(P, zz); .print(P)")
@@ -167,7 +188,7 @@ class TestPlanLabel:
             "@a +!h <- .print(a).\n@b +!h : true <- .print(b).",
         )
         assert r.outputs == ["a", "b"]
-        assert plans(r)[0] == "{ @b +!h : true <- .print(b) }"
+        assert plans(r)[0] == '{ @b[source(self),url("test.asl")] +!h <- .print(b) }'
 
 
 class TestAbolish:
@@ -185,6 +206,31 @@ class TestAbolish:
         assert not r.believes("b(1,a)") and not r.believes("b(1,b)")
         assert r.believes("b(2,a)")
 
+    def test_a_variable_pattern_stands_for_any_belief(self) -> None:
+        # abolish.java: "remove any beliefs that have ag1 as source"
+        r = body(".abolish(_[source(ag1)])", "b(1)[source(ag1)]. c[source(ag1)]. d(2).")
+        assert not r.believes("b(1)[source(ag1)]") and not r.believes("c[source(ag1)]")
+        assert r.believes("d(2)")
+
+
+class TestAssert:
+    """jason/stdlib/asserta.java, assertz.java: add a belief at the beginning / the end, with
+    an external event; only ``.asserta`` adds ``source(self)`` (assertz.java adds the literal
+    as it is)."""
+
+    def test_at_the_beginning_and_at_the_end(self) -> None:
+        out = prints(".asserta(i(1)); .assertz(i(3)); .findall(I, i(I), L); .print(L)", "i(2).")
+        assert out == ["[1,2,3]"]
+
+    def test_the_sources(self) -> None:
+        r = body(".asserta(a(1)); .assertz(z(1))")
+        assert r.believes("a(1)[source(self)]")
+        assert r.final.beliefs.find(parse_literal("z(1)")) == parse_literal("z(1)")
+
+    def test_each_is_an_event(self) -> None:
+        r = body(".asserta(a(1)); .assertz(z(1))", "+a(X) <- .print(a, X).\n+z(X) <- .print(z, X).")
+        assert r.outputs == ["a1", "z1"]
+
 
 # ---- .list_plans (jason/stdlib/list_plans.java) ------------------------------------------
 
@@ -193,7 +239,7 @@ LISTED = "+!h(1) : true <- .print(x); .print(y).\n+!h(2).\n+b <- .print(b).\n"
 
 def test_list_plans_prints_every_plan_one_per_line() -> None:
     assert prints(".list_plans", LISTED) == [
-        "+!h(1) : true <- .print(x); .print(y).",
+        "+!h(1) <- .print(x); .print(y).",
         "+!h(2).",
         "+b <- .print(b).",
         "+!g <- .list_plans.",
@@ -212,7 +258,7 @@ def test_list_plans_of_something_not_a_trigger_is_an_error() -> None:
 def test_a_trigger_text_that_does_not_parse_is_an_error_not_a_crash() -> None:
     assert failure('.list_plans("+!(")', LISTED)[0] == "wrong_arguments"
     assert failure('.relevant_plans("+!(", L)', LISTED)[0] == "wrong_arguments"
-    assert failure('.remove_plan("@(")', LISTED)[0] == "ia_failed"
+    assert failure('.remove_plan("@(")', LISTED)[0] == "internal_action"
 
 
 # ---- .include (jason/stdlib/include.java) --------------------------------------------------
@@ -236,4 +282,4 @@ def test_include_of_a_missing_or_broken_file_fails_the_plan(tmp_path: Path) -> N
         src = f"!g.\n+!g <- {call}.\n"
         main.write_text(src)
         r = run(src, filename=str(main))
-        assert r.failures and r.failures[0] in ("ia_failed", "wrong_arguments"), call
+        assert r.failures and r.failures[0] in ("internal_action", "wrong_arguments"), call

@@ -84,3 +84,16 @@ class TestCount:
         q.beliefs = bb
         fn = registry.FUNCTIONS[(".count", 1)]
         assert fn((parse_term("c(_)"),), q) == Number(2)
+
+
+class TestEval:
+    """jason/stdlib/eval.java: the first argument is ``true`` when the formula has an answer,
+    else ``false``; the formula's bindings are not kept."""
+
+    def test_true_and_false(self) -> None:
+        assert prints(".eval(B1, 3 > 2 & 1 < 0); .eval(B2, 3 > 2 | 1 < 0); .print(B1, B2)") == [
+            "falsetrue"
+        ]
+
+    def test_over_beliefs_without_keeping_bindings(self) -> None:
+        assert prints(".eval(B, b(X)); X = 5; .print(B, X)", "b(1).") == ["true5"]

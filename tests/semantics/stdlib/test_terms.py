@@ -79,9 +79,10 @@ class TestTerm2String:
 
     def test_errors(self) -> None:
         e = error(".term2string(X,Y)")
-        assert (e.kind, e.message) == ("ia_failed", "invalid case of term2string")
+        # term2string.java throws a JasonException: error(internal_action)
+        assert (e.kind, e.message) == ("internal_action", "invalid case of term2string")
         e = error('.term2string(X,"p(")')
-        assert e.kind == "ia_failed"
+        assert e.kind == "internal_action"
         assert e.message.startswith('.term2string: "p(" is not a term: ')
 
 
