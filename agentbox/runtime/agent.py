@@ -21,7 +21,7 @@ from typing import Any
 from agentbox.lang.ast import Plan, Rule, Struct, Trigger, TriggerOp, TriggerType
 from agentbox.lang.parser import parse_file, parse_literal, parse_program
 from agentbox.semantics.beliefs import SOURCE_SELF, BeliefBase, has_source
-from agentbox.semantics.cycle import reason
+from agentbox.semantics.cycle import can_sleep, reason
 from agentbox.semantics.program import AgentConfig, load_agent
 from agentbox.semantics.selection import (
     DEFAULT_PRIORITY,
@@ -147,6 +147,13 @@ class Agent:
         messages or feedback."""
         s = self._step
         return bool(s.events or s.running or s.pending or s.mailbox or s.feedback)
+
+    @property
+    def can_sleep(self) -> bool:
+        """Nothing can happen before a deadline (Jason's canSleep): no events or running
+        intentions, or an ``[atomic]`` intention waiting in ``.wait``; no messages, feedback
+        or pending actions."""
+        return can_sleep(self._step)
 
     @property
     def acting(self) -> bool:

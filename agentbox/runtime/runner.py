@@ -255,7 +255,7 @@ class Runner:
         intentions, messages or action results anywhere."""
         if self.inbox or self._outbox or any(self.feedback.values()):
             return False
-        return not any(a.busy for a in self.agents)
+        return all(a.can_sleep for a in self.agents)
 
     def _next_deadline(self) -> int | None:
         """The earliest deadline of the agents' waiting intentions (None: there is none)."""

@@ -20,6 +20,7 @@ from agentbox.semantics.rules import (
     _requeue,
     add_im,
     appl_pl,
+    can_sleep,
     exec_int,
     no_applicable_plan,
     perceive,
@@ -36,7 +37,7 @@ from agentbox.semantics.selection import JasonSelection, Selection
 from agentbox.semantics.state import AgentState, Message
 from agentbox.semantics.step import Step, Transition
 
-__all__ = ["JASON", "cycle", "reason", "run_cycle"]
+__all__ = ["JASON", "can_sleep", "cycle", "reason", "run_cycle"]
 
 JASON = JasonSelection()
 

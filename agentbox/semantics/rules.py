@@ -74,6 +74,7 @@ __all__ = [
     "Option",
     "add_im",
     "appl_pl",
+    "can_sleep",
     "clr_int",
     "event_literal",
     "exec_int",
@@ -199,9 +200,7 @@ def start_cycle(step: Step, jump: bool = True) -> None:
     clocks itself, together, and a real-time runner never jumps: they pass ``jump=False``.)
     """
     if step.waiting:
-        if jump and not (
-            step.events or step.running or step.mailbox or step.feedback or step.pending
-        ):
+        if jump and can_sleep(step):
             timed = [w.until for w in step.waiting if w.until > 0]
             if timed and min(timed) > step.clock:
                 step.clock = min(timed)
@@ -385,6 +384,18 @@ def atomic_blocked(step: Step) -> bool:
     for p in step.pending:
         if p.intention.atomic:
             return True
+    return any(w.intention.atomic for w in step.waiting)
+
+
+def can_sleep(step: Step) -> bool:
+    """Jason's canSleep: nothing can happen before a deadline — no messages or action results
+    to take, and either an ``[atomic]`` intention waits in ``.wait`` (so nothing else may run)
+    or there is no event and no running intention. A pending action keeps the agent awake
+    (its result is on the way)."""
+    if step.mailbox or step.feedback or step.pending:
+        return False
+    if not (step.events or step.running):
+        return True
     return any(w.intention.atomic for w in step.waiting)
 
 

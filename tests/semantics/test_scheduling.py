@@ -130,3 +130,30 @@ def test_add_nested_source_and_remove_source_annot() -> None:
         "[a[source(al)],b[source(al)[source(c)]]]"
     ]
     assert ask(".remove_source_annot([a[source(x), y], b], R)", "R") == ["[a[y],b]"]
+
+
+# ---- an [atomic] intention in .wait: the agent sleeps ---------------------------------------------
+
+
+def test_an_atomic_intention_in_wait_lets_the_agent_sleep_until_the_wait_ends() -> None:
+    """TransitionSystem.canSleep: while an atomic intention is suspended (here in ``.wait``) and
+    no message or action result is there, the agent sleeps; so the wait costs no reasoning
+    cycles (it cost one per millisecond of the logical clock), and nothing else runs meanwhile."""
+    src = (
+        "!count(0).\n!honk.\n"
+        "+!count(N) : N < 3 <- .print(count(N)); !count(N+1).\n+!count(_).\n"
+        "@h[atomic] +!honk <- .print(honk); .wait(1000); .print(honked).\n"
+    )
+    out = io.StringIO()
+    runner = Runner([Agent.from_source(src, "a")], None, RunOptions(max_cycles=100), out)
+    result = runner.run()
+    assert out.getvalue().splitlines() == [
+        "[a] count(0)",
+        "[a] honk",
+        "[a] honked",
+        "[a] count(1)",
+        "[a] count(2)",
+    ]
+    assert result.reason == "idle"
+    assert result.rounds < 20
+    assert runner.clock >= 1000  # the time passed, by a jump of the clock
