@@ -25,9 +25,9 @@ from agentbox.runtime.agent import Agent
 from agentbox.runtime.environment import Environment
 from agentbox.runtime.models import ModelError, load_model
 from agentbox.runtime.runner import Runner, RunOptions, RunResult
-from agentbox.semantics.program import load_agent as initial_state
+from agentbox.semantics.loader import load_agent as initial_state
+from agentbox.semantics.registry import body_action, function, internal_action
 from agentbox.semantics.selection import Selection, selection_named
-from agentbox.semantics.stdlib.registry import body_action, function, internal_action
 from agentbox.verify.checking import Verification, check_property
 from agentbox.verify.commands import find_properties
 from agentbox.verify.properties import Property, expand, load_properties

@@ -9,10 +9,9 @@ included, relative imports resolved, ``from pkg import name`` counted as importi
   module imported as ``x``);
 - ``checker`` is a generic model checker: it never imports ``agentbox``.
 
-``KNOWN_CIRCLES`` and ``KNOWN_PRIVATE_IMPORTS`` list what the semantics kernel still does (issue 11:
-``rules.py`` holds both the book's rules and the intention kernel the rest of the semantics
-needs). They may only name modules inside ``agentbox.semantics``, and every entry must still occur:
-when a fix removes one, the test says so and the entry goes, so the lists only shrink.
+Imports under ``if TYPE_CHECKING:`` name types for annotations and never run; they may point
+up the layers (a low module annotating with a higher module's class) and are left out of the
+graph. Every other import, module-level or function-local, must point down.
 """
 
 from __future__ import annotations
@@ -29,38 +28,6 @@ ROOT = Path(__file__).resolve().parent.parent
 PACKAGES = ("agentbox", "checker")
 KERNEL = "agentbox.semantics"
 
-# The import circles inside the semantics kernel (issue 11), each the sorted tuple of its modules
-# (names relative to agentbox.semantics). A circle found must lie inside one of these; when the
-# kernel is untangled the entry is shrunk or removed (the last test insists).
-KNOWN_CIRCLES: tuple[tuple[str, ...], ...] = (
-    (
-        "calls",
-        "compile",
-        "fork",
-        "logic",
-        "messages",
-        "program",
-        "rules",
-        "selection",
-        "state",
-        "step",
-    ),
-    ("code", "terms"),
-)
-
-# The underscore names that kernel modules take from rules.py, which holds both the book's rules
-# and the intention operations below them (issue 11): (importing module, imported module, name),
-# names relative to agentbox.semantics.
-KNOWN_PRIVATE_IMPORTS: tuple[tuple[str, str, str], ...] = (
-    ("calls", "rules", "_advance"),
-    ("calls", "rules", "_continue"),
-    ("cycle", "rules", "_requeue"),
-    ("cycle", "rules", "_wake"),
-    ("messages", "rules", "_advance"),
-    ("messages", "rules", "_continue"),
-    ("stdlib.intentions", "rules", "_advance"),
-)
-
 
 @dataclass(frozen=True)
 class Import:
@@ -70,6 +37,7 @@ class Import:
     target: str
     name: str | None
     line: int
+    typing_only: bool = False  # under ``if TYPE_CHECKING:``: names for annotations, never run
 
 
 def _module_name(path: Path) -> str:
@@ -108,11 +76,13 @@ def _imports_of(source: str, text: str | None = None) -> Iterator[Import]:
     """The imports of project modules in ``source`` (its file, or ``text`` as if it were)."""
     known = modules()
     tree = _tree(source, text)
+    typing_only = _typing_only_lines(tree)
     for node in ast.walk(tree):
+        only = node.lineno in typing_only if isinstance(node, ast.stmt) else False
         if isinstance(node, ast.Import):
             for alias in node.names:
                 if alias.name.split(".")[0] in PACKAGES:
-                    yield Import(source, alias.name, None, node.lineno)
+                    yield Import(source, alias.name, None, node.lineno, only)
         elif isinstance(node, ast.ImportFrom):
             target = _resolve(source, node.level, node.module)
             if target.split(".")[0] not in PACKAGES:
@@ -120,9 +90,24 @@ def _imports_of(source: str, text: str | None = None) -> Iterator[Import]:
             for alias in node.names:
                 sub = f"{target}.{alias.name}"
                 if sub in known:
-                    yield Import(source, sub, None, node.lineno)
+                    yield Import(source, sub, None, node.lineno, only)
                 else:
-                    yield Import(source, target, alias.name, node.lineno)
+                    yield Import(source, target, alias.name, node.lineno, only)
+
+
+def _typing_only_lines(tree: ast.Module) -> set[int]:
+    """The lines of the statements inside ``if TYPE_CHECKING:`` blocks."""
+    lines: set[int] = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.If) and (
+            (isinstance(node.test, ast.Name) and node.test.id == "TYPE_CHECKING")
+            or (isinstance(node.test, ast.Attribute) and node.test.attr == "TYPE_CHECKING")
+        ):
+            for inner in node.body:
+                for sub in ast.walk(inner):
+                    if isinstance(sub, ast.stmt):
+                        lines.add(sub.lineno)
+    return lines
 
 
 def _private_attributes(source: str, text: str | None = None) -> Iterator[Import]:
@@ -161,10 +146,12 @@ def imports() -> tuple[Import, ...]:
 
 
 def graph() -> nx.DiGraph:
+    """The modules and the imports that run (those for annotations only are left out: a
+    module may name a higher module's types under ``TYPE_CHECKING``, never use them)."""
     g = nx.DiGraph()
     g.add_nodes_from(modules())
     for i in imports():
-        if i.source != i.target:
+        if i.source != i.target and not i.typing_only:
             g.add_edge(i.source, i.target, line=i.line)
     return g
 
@@ -209,22 +196,16 @@ def _describe_circle(members: tuple[str, ...]) -> str:
 
 def test_no_import_circles() -> None:
     found = circles()
-    new = [c for c in found if not any(set(c) <= set(k) for k in KNOWN_CIRCLES)]
-    assert not new, "import circles (strongly connected modules, with their edges):\n" + "\n".join(
-        _describe_circle(c) for c in new
+    assert not found, (
+        "import circles (strongly connected modules, with their edges):\n"
+        + "\n".join(_describe_circle(c) for c in found)
     )
 
 
 def test_no_private_imports() -> None:
-    known = set(KNOWN_PRIVATE_IMPORTS)
-    new = [
-        i
-        for i in private_imports()
-        if (_short(i.source), _short(i.target), i.name) not in known
-        or not (_in_kernel(i.source) and _in_kernel(i.target))
-    ]
-    assert not new, "imports of another module's underscore names:\n" + "\n".join(
-        f"  {i.source}:{i.line} takes {i.name} from {i.target}" for i in new
+    found = private_imports()
+    assert not found, "imports of another module's underscore names:\n" + "\n".join(
+        f"  {i.source}:{i.line} takes {i.name} from {i.target}" for i in found
     )
 
 
@@ -240,24 +221,6 @@ def test_checker_does_not_import_agentbox() -> None:
     )
 
 
-def test_allow_lists_only_name_the_kernel_and_still_occur() -> None:
-    """The allow-lists shrink as the kernel is untangled: an entry that no longer occurs goes."""
-    kernel = {_short(m) for m in modules() if _in_kernel(m)}
-    for members in KNOWN_CIRCLES:
-        assert set(members) <= kernel, f"{members}: only modules of {KERNEL} may be allowed"
-        assert members == tuple(sorted(members)), f"sort the entry {members}"
-    for source, target, _name in KNOWN_PRIVATE_IMPORTS:
-        assert {source, target} <= kernel, f"{source}, {target}: only {KERNEL} may be allowed"
-    found = set(circles())
-    gone = [c for c in KNOWN_CIRCLES if c not in found]
-    assert not gone, f"these circles are gone (or changed): remove them from KNOWN_CIRCLES: {gone}"
-    taken = {(_short(i.source), _short(i.target), i.name) for i in private_imports()}
-    gone_private = [p for p in KNOWN_PRIVATE_IMPORTS if p not in taken]
-    assert not gone_private, (
-        f"these private imports are gone: remove them from KNOWN_PRIVATE_IMPORTS: {gone_private}"
-    )
-
-
 def test_the_reader_sees_local_relative_and_submodule_imports() -> None:
     """The reader counts function-local imports, resolves relative ones, takes ``from pkg
     import name`` for the submodule ``pkg.name`` when there is one, and sees private names."""
@@ -265,7 +228,7 @@ def test_the_reader_sees_local_relative_and_submodule_imports() -> None:
         "import agentbox.lang.ast\n"
         "from agentbox.semantics import rules\n"
         "def f():\n"
-        "    from . import registry\n"
+        "    from . import lists\n"
         "    from ..terms import unify\n"
         "    from agentbox.semantics.rules import _advance\n"
         "    return rules._continue\n"
@@ -275,12 +238,23 @@ def test_the_reader_sees_local_relative_and_submodule_imports() -> None:
     assert got == {
         ("agentbox.lang.ast", None),
         ("agentbox.semantics.rules", None),
-        ("agentbox.semantics.stdlib.registry", None),
+        ("agentbox.semantics.stdlib.lists", None),
         ("agentbox.semantics.terms", "unify"),
         ("agentbox.semantics.rules", "_advance"),
     }
     private = {(i.target, i.name) for i in _private_attributes(source, text)}
     assert private == {("agentbox.semantics.rules", "_continue")}
-    assert _resolve("agentbox.semantics.stdlib", 1, "registry") == (
-        "agentbox.semantics.stdlib.registry"
+    assert _resolve("agentbox.semantics.stdlib", 1, "lists") == "agentbox.semantics.stdlib.lists"
+
+
+def test_imports_for_annotations_only_are_marked() -> None:
+    """An import under ``if TYPE_CHECKING:`` is typing-only (left out of the graph); one
+    beside it is not."""
+    text = (
+        "from typing import TYPE_CHECKING\n"
+        "from agentbox.semantics import terms\n"
+        "if TYPE_CHECKING:\n"
+        "    from agentbox.semantics.step import Step\n"
     )
+    got = {(i.target, i.typing_only) for i in _imports_of("agentbox.semantics.logic", text)}
+    assert got == {("agentbox.semantics.terms", False), ("agentbox.semantics.step", True)}

@@ -17,7 +17,7 @@ from agentbox.lang.ast import Program
 from agentbox.runtime.models import ModelError, load_model
 from agentbox.runtime.project import ProjectError, load_project
 from agentbox.runtime.runner import Runner
-from agentbox.semantics.stdlib import registry
+from agentbox.semantics import registry
 
 ROOT = Path(__file__).resolve().parent.parent
 

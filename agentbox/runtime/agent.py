@@ -22,7 +22,9 @@ from agentbox.lang.ast import Plan, Rule, Struct, Trigger, TriggerOp, TriggerTyp
 from agentbox.lang.parser import parse_file, parse_literal, parse_program
 from agentbox.semantics.beliefs import SOURCE_SELF, BeliefBase, has_source
 from agentbox.semantics.cycle import can_sleep, reason
-from agentbox.semantics.program import AgentConfig, load_agent
+from agentbox.semantics.literals import event_literal
+from agentbox.semantics.loader import load_agent
+from agentbox.semantics.program import AgentConfig
 from agentbox.semantics.selection import (
     DEFAULT_PRIORITY,
     JasonSelection,
@@ -255,8 +257,6 @@ class Agent:
 
     def post_goal(self, goal: str | Struct) -> None:
         """Adopt the goal ``!goal`` (a new intention once selected)."""
-        from agentbox.semantics.rules import event_literal
-
         lit = _lit(goal) if isinstance(goal, str) else goal
         step = self._step
         step.events += (

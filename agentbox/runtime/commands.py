@@ -8,8 +8,10 @@ from pathlib import Path
 from typing import TextIO
 
 from agentbox.errors import BadInput
+from agentbox.runtime.models import run_model
 from agentbox.runtime.project import ProjectError, load_project
 from agentbox.runtime.runner import Runner, RunOptions
+from agentbox.runtime.trace import trace_document, write_trace
 from agentbox.semantics.selection import Selection, selection_named
 
 __all__ = ["check_trace_file", "chosen_selection", "run_command"]
@@ -66,8 +68,6 @@ def run_command(
     if trace_file:
         check_trace_file(trace_file)
     if len(targets) == 1 and (Path(targets[0]) / "model.py").is_file():
-        from agentbox.runtime.models import run_model
-
         return run_model(
             Path(targets[0]),
             scenario=scenario,
@@ -110,8 +110,6 @@ def run_command(
     if verbose:
         err.write(f"agentbox: run ended ({result.reason}) after {result.rounds} rounds\n")
     if trace is not None and trace_file:
-        from agentbox.runtime.trace import trace_document, write_trace
-
         write_trace(
             trace_file,
             trace_document("run", project.description, [a.name for a in project.agents], trace),

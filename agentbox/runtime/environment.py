@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from agentbox.lang.ast import Struct
+from agentbox.lang.parser import parse_literal
 from agentbox.runtime.pyfile import PythonFileError, load_python_file
 
 __all__ = [
@@ -83,7 +84,6 @@ class AcceptEnvironment(NoEnvironment):
 
 def percept(text: str) -> Struct:
     """A percept written as AgentSpeak text, e.g. ``percept("pos(1,2)")``."""
-    from agentbox.lang.parser import parse_literal
 
     lit = parse_literal(text, "<percept>")
     if not isinstance(lit, Struct) or not lit.ground:

@@ -21,11 +21,14 @@ from typing import Any, TextIO
 
 from agentbox.errors import BadInput
 from agentbox.lang.ast import Struct
+from agentbox.lang.parser import parse_file
 from agentbox.lang.printer import format_term, print_trigger
 from agentbox.runtime.agent import Agent
 from agentbox.runtime.environment import Environment
 from agentbox.runtime.pyfile import ACTIONS_FILE, PythonFileError, load_actions, load_python_file
 from agentbox.runtime.runner import Runner, RunOptions
+from agentbox.runtime.trace import trace_document, write_trace
+from agentbox.semantics.loader import load_agent
 from agentbox.semantics.selection import Selection, category_of
 from agentbox.semantics.step import Transition
 
@@ -73,8 +76,6 @@ class Model:
         self, scenario: Any, selection: Selection | None = None, name: str | None = None
     ) -> Agent:
         """The domain agent, told what the scenario says."""
-        from agentbox.lang.parser import parse_file
-        from agentbox.semantics.program import load_agent
 
         program = parse_file(self.agent_file)
         state = load_agent(
@@ -217,8 +218,6 @@ def run_model(
     out.write("\n" + ("mission complete" if complete else f"mission failed: {reason}") + "\n")
     out.write(", ".join(f"{k} {v}" for k, v in stats.items()) + "\n")
     if trace is not None and trace_file:
-        from agentbox.runtime.trace import trace_document, write_trace
-
         doc = trace_document(
             "run",
             str(folder),

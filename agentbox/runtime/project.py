@@ -12,12 +12,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from agentbox.lang.parser import parse_file
+from agentbox.lang.ast import ListTerm, Struct
+from agentbox.lang.parser import parse_file, parse_term
 from agentbox.runtime.agent import Agent
 from agentbox.runtime.environment import Environment, EnvironmentError, load_environment
 from agentbox.runtime.mas2j import Mas2jError, parse_mas2j
 from agentbox.runtime.pyfile import ACTIONS_FILE, PythonFileError, load_actions
-from agentbox.semantics.program import load_agent
+from agentbox.semantics.loader import load_agent
 from agentbox.semantics.selection import Selection
 
 __all__ = ["Project", "ProjectError", "load_project"]
@@ -53,8 +54,6 @@ def _agent(
 
 
 def _literals(text: str, where: Path) -> list:
-    from agentbox.lang.ast import ListTerm, Struct
-    from agentbox.lang.parser import parse_term
 
     t = parse_term(f"[{text}]", str(where))
     assert isinstance(t, ListTerm)

@@ -39,6 +39,7 @@ from agentbox.lang.printer import format_term, print_trigger
 from agentbox.runtime.agent import Agent
 from agentbox.runtime.directory import Directory
 from agentbox.runtime.environment import Environment, EnvironmentError, NoEnvironment
+from agentbox.runtime.trace import step_record
 from agentbox.semantics.state import Message
 from agentbox.semantics.step import Step, Transition
 
@@ -194,8 +195,6 @@ class Runner:
         for obs in self.observers:
             obs(agent, t)
         if self.options.trace is not None:
-            from agentbox.runtime.trace import step_record
-
             state = agent.state
             now = set(state.beliefs.percepts())
             assert before is not None

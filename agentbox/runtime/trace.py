@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from agentbox.lang.ast import Deed, Struct, Term
-from agentbox.lang.printer import format_term, print_trigger
+from agentbox.lang.printer import format_term, print_body, print_trigger
 from agentbox.semantics.selection import category_of
 from agentbox.semantics.state import AgentState, Intention
 from agentbox.semantics.step import Transition
@@ -37,15 +37,11 @@ def _formula(f: Any) -> str | None:
     if f is None:
         return None
     if isinstance(f, Deed):
-        from agentbox.lang.printer import print_body
-
         return print_body((f,))
     stmt = getattr(f, "stmt", None)  # a loop in progress
     if stmt is not None:
         f = stmt
     try:
-        from agentbox.lang.printer import print_body
-
         return print_body((f,)).split("\n")[0]
     except TypeError:
         return type(f).__name__

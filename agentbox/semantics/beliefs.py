@@ -21,6 +21,7 @@ from typing import Any
 
 from agentbox.lang.ast import Rule, Struct, Term, atom
 from agentbox.lang.order import sorted_annots
+from agentbox.lang.printer import format_term
 from agentbox.semantics.pmap import PMap
 
 __all__ = ["SOURCE_PERCEPT", "SOURCE_SELF", "BeliefBase", "PredicateKey", "has_source", "source"]
@@ -399,7 +400,6 @@ class BeliefBase:
         return h
 
     def __repr__(self) -> str:
-        from agentbox.lang.printer import format_term
 
         shown = [
             format_term(b) if isinstance(b, Struct) else format_term(b.head) + " :- ..."

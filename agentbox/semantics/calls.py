@@ -16,8 +16,9 @@ from __future__ import annotations
 from collections.abc import Callable, Iterator
 from typing import TYPE_CHECKING, Any
 
-from agentbox.lang.ast import CodeTerm, Deed, DeedKind, Plan, Struct, Term
-from agentbox.semantics.errors import IA_FAILED, INTERNAL_ACTION, ReasoningError
+from agentbox.lang.ast import Deed, Struct, Term
+from agentbox.semantics.errors import INTERNAL_ACTION, ReasoningError
+from agentbox.semantics.registry import NOT_IN_CONTEXT
 from agentbox.semantics.state import IM, Intention, Waiting
 from agentbox.semantics.terms import Subst, resolve, unify
 
@@ -26,7 +27,7 @@ if TYPE_CHECKING:
     from agentbox.semantics.logic import Query
     from agentbox.semantics.step import Step
 
-__all__ = ["BodyAction", "Call", "plan_term_change", "query_call", "run_internal_action"]
+__all__ = ["BodyAction", "Call", "query_call"]
 
 # An internal action with effects: True (go on), False/None (it failed) or answers.
 BodyAction = Callable[["Call"], "bool | Iterator[Subst] | None"]
@@ -127,59 +128,11 @@ class Call:
         return ReasoningError(kind, message)
 
 
-def run_internal_action(step: Step, i: Intention, im: IM, d: Deed) -> None:
-    """Execute the internal action of body formula ``d`` (ExecInt's internal action branch)."""
-    from agentbox.semantics.rules import _continue
-
-    term = d.term
-    assert isinstance(term, Struct)
-    name = term.functor
-    action = step.config.body_actions.get(name)
-    if action is None:
-        query_fn = step.config.query_actions.get(name)
-        if query_fn is None:
-            raise ReasoningError("unknown_internal_action", f"there is no internal action {name}")
-        answer = next(iter(query_fn(term.args, im.subst, step.query)), None)
-        if answer is None:
-            raise ReasoningError(IA_FAILED, "")  # Jason: error_msg("")
-        from agentbox.semantics.rules import settle
-
-        _continue(
-            step,
-            i,
-            im.with_body(im.body.next if im.body else None, settle(im.plan, answer, step.query)),
-        )
-        return
-    call = Call(step, i, im, d)
-    result = action(call)
-    if result is None or result is False:
-        raise ReasoningError(IA_FAILED, "")  # Jason: error_msg("")
-    if result is not True:
-        answer = next(iter(result), None)
-        if answer is None:
-            raise ReasoningError(IA_FAILED, "")  # Jason: error_msg("")
-        call.subst = answer
-    if call.done:
-        return
-    if call.suspended is not None:
-        step.waiting += (call.suspended,)
-        return
-    from agentbox.semantics.rules import settle
-
-    _continue(
-        step,
-        i,
-        im.with_body(im.body.next if im.body else None, settle(im.plan, call.subst, step.query)),
-    )
-
-
 def query_call(step: Step, action: BodyAction, lit: Struct, s: Subst) -> Iterator[Subst]:
     """The answers of the internal action with effects ``lit`` used in a context or a rule
     (Jason runs any internal action there): True gives ``s`` with the call's bindings, an
     iterator all its answers. Those that suspend or change the current intention
     (``registry.NOT_IN_CONTEXT``) are an error, as Jason rejects them in contexts."""
-    from agentbox.semantics.stdlib.registry import NOT_IN_CONTEXT
-
     name = lit.functor
     if name in NOT_IN_CONTEXT:
         raise ReasoningError(
@@ -193,30 +146,3 @@ def query_call(step: Step, action: BodyAction, lit: Struct, s: Subst) -> Iterato
     if result is True:
         return iter((call.subst,))
     return result
-
-
-def plan_term_change(step: Step, i: Intention, im: IM, d: Deed, term: CodeTerm) -> None:
-    """``+{ plan }`` adds a plan (``+>`` at the end), ``-{ plan }`` removes it, as Jason's
-    parser turns them into ``.add_plan`` / ``.remove_plan``."""
-    from agentbox.semantics.rules import _advance, _continue
-
-    code = term.code
-    if not isinstance(code, Plan):
-        raise ReasoningError(
-            "body_var_not_literal", "only a plan can be added or removed with + or -"
-        )
-    if d.kind in (
-        DeedKind.ADD_BEL,
-        DeedKind.ADD_BEL_BEGIN,
-        DeedKind.ADD_BEL_END,
-        DeedKind.ADD_BEL_NEW_FOCUS,
-    ):
-        step.plans = step.plans.add(code, at_end=d.kind is not DeedKind.ADD_BEL_BEGIN)
-    elif isinstance(code.label, str):
-        step.plans = step.plans.remove(code.label)
-    else:
-        kept = [p.plan for p in step.plans.plans if p.plan != code]
-        from agentbox.semantics.program import PlanLibrary
-
-        step.plans = PlanLibrary.of(kept)
-    _continue(step, i, _advance(im))

@@ -4,7 +4,6 @@ trigger, body or rule, and listing the terms it contains."""
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator
-from typing import TYPE_CHECKING
 
 from agentbox.lang.ast import (
     Body,
@@ -22,38 +21,14 @@ from agentbox.lang.ast import (
     While,
 )
 
-if TYPE_CHECKING:
-    from agentbox.semantics.terms import Evaluator, Subst
-
 __all__ = [
     "code_terms",
     "map_code",
     "map_plan",
-    "resolve_code",
-    "resolve_plan",
     "skeleton",
-    "substitute_code",
 ]
 
 TermMap = Callable[[Term], Term]
-
-
-def resolve_code(t: CodeTerm, s: Subst, ev: Evaluator | None) -> CodeTerm:
-    from agentbox.semantics.terms import resolve
-
-    return map_code(t, lambda x: resolve(x, s, ev))
-
-
-def resolve_plan(p: Plan, s: Subst, ev: Evaluator | None) -> Plan:
-    from agentbox.semantics.terms import resolve
-
-    return map_plan(p, lambda x: resolve(x, s, ev))
-
-
-def substitute_code(t: CodeTerm, mapping: dict[str, Term]) -> CodeTerm:
-    from agentbox.semantics.terms import substitute
-
-    return map_code(t, lambda x: substitute(x, mapping))
 
 
 def map_code(t: CodeTerm, fn: TermMap) -> CodeTerm:

@@ -16,11 +16,10 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 
 from agentbox.lang.ast import Struct
+from agentbox.semantics.kernel import requeue
 from agentbox.semantics.rules import (
-    _requeue,
     add_im,
     appl_pl,
-    can_sleep,
     exec_int,
     no_applicable_plan,
     perceive,
@@ -30,12 +29,11 @@ from agentbox.semantics.rules import (
     sel_appl,
     sel_ev,
     sel_int,
-    start_cycle,
 )
-from agentbox.semantics.rules import _wake as wake
 from agentbox.semantics.selection import JasonSelection, Selection
 from agentbox.semantics.state import AgentState, Message
 from agentbox.semantics.step import Step, Transition
+from agentbox.semantics.wake import can_sleep, start_cycle, wake
 
 __all__ = ["JASON", "can_sleep", "cycle", "reason", "run_cycle"]
 
@@ -108,7 +106,7 @@ def reason(
         if s.feedback:
             cleared = proc_act(s)
             if cleared is not None:
-                _requeue(s, cleared)
+                requeue(s, cleared)
         out = sel_int(s, selection) if s.running else steps
     else:
         out = []
@@ -116,7 +114,7 @@ def reason(
             if s.feedback:
                 cleared = proc_act(s)
                 if cleared is not None:
-                    _requeue(s, cleared)
+                    requeue(s, cleared)
             out.extend(sel_int(s, selection))
     for s in out:
         exec_int(s)

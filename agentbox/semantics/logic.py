@@ -39,8 +39,11 @@ from agentbox.lang.ast import (
     atom,
 )
 from agentbox.lang.order import order_key, sorted_annots
+from agentbox.lang.printer import format_term
 from agentbox.lang.tails import split_tail
+from agentbox.semantics.calls import query_call
 from agentbox.semantics.errors import ReasoningError, RecursionLimit
+from agentbox.semantics.registry import takes_unground
 from agentbox.semantics.terms import Subst, deref, free_vars, resolve, substitute, unify
 
 if TYPE_CHECKING:
@@ -98,7 +101,6 @@ class Query:
         return lambda args: f(args, self)
 
     def takes_unground(self, name: str, arity: int) -> bool:
-        from agentbox.semantics.stdlib.registry import takes_unground
 
         return takes_unground(self.functions_table.get((name, arity)))
 
@@ -146,7 +148,6 @@ def solve(formula: Term, s: Subst, q: Query) -> Iterator[Subst]:
         return _not(t, s, q)  # type: ignore[arg-type]
     if tt is Or:
         return _or(t, s, q)  # type: ignore[arg-type]
-    from agentbox.lang.printer import format_term
 
     raise ReasoningError("invalid_query", f"{format_term(t)} is not a formula that can be queried")
 
@@ -193,8 +194,6 @@ def _body_action(lit: Struct, s: Subst, q: Query) -> Iterator[Subst]:
             "unknown_internal_action",
             f"there is no internal action {lit.functor} usable in a query (context or rule)",
         )
-    from agentbox.semantics.calls import query_call
-
     return query_call(step, action, lit, s)
 
 
@@ -285,8 +284,6 @@ def _rule(lit: Struct, rule: Rule, s: Subst, q: Query) -> Iterator[Subst]:
     if s1 is None:
         return
     if q.depth >= q.max_depth:
-        from agentbox.lang.printer import format_term
-
         raise RecursionLimit(f"{format_term(rule.head)} :- ...", q.max_depth)
     body = substitute(rule.body, renaming)
     q.depth += 1
@@ -331,8 +328,6 @@ def compare(op: RelOp, left: Term, right: Term) -> bool:
     else:
         for side in (left, right):
             if type(side) in (BinOp, UnaryMinus) or not side.ground:
-                from agentbox.lang.printer import format_term
-
                 raise ReasoningError(
                     "arithmetic_error",
                     f"cannot compare {format_term(left)} {op.value} {format_term(right)}: "
@@ -429,7 +424,6 @@ def _univ(left: Term, right: Term, s: Subst, q: Query) -> Iterator[Subst]:
             if s1 is not None:
                 yield s1
             return
-    from agentbox.lang.printer import format_term
 
     raise ReasoningError(
         "invalid_univ",

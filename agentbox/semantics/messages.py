@@ -44,7 +44,11 @@ from agentbox.lang.ast import (
     Var,
     atom,
 )
+from agentbox.lang.errors import AgentSpeakSyntaxError
 from agentbox.lang.order import sorted_annots
+from agentbox.lang.parser import parse_term
+from agentbox.semantics.failure import generate_goal_deletion
+from agentbox.semantics.kernel import advance, proceed
 from agentbox.semantics.program import DEFAULT_PLANS_FROM
 from agentbox.semantics.state import Event, Intention, Message, Waiting
 from agentbox.semantics.terms import resolve, unify
@@ -234,18 +238,14 @@ def _resume_asker(
 ) -> None:
     """The asker goes on with the answer (or, asked of several, the list of ``answers``) in
     its ``.send``'s fourth argument."""
-    from agentbox.semantics.rules import _advance, _continue
-
     im = intention.top
     f = _asking(intention)
     if f is None:
-        _continue(step, intention, _advance(im))
+        proceed(step, intention, advance(im))
         return
     content = answers if answers is not None else _answer(step, intention, msg, sender)
     s = unify(f.args[3], content, im.subst, step.query)
     if s is None:
-        from agentbox.semantics.rules import generate_goal_deletion
-
         generate_goal_deletion(
             step,
             intention,
@@ -254,7 +254,7 @@ def _resume_asker(
             im.body.formula if im.body is not None else None,
         )
         return
-    _continue(step, intention, _advance(im, s))
+    proceed(step, intention, advance(im, s))
 
 
 def trigger_in(content: Term) -> Trigger | None:
@@ -263,9 +263,6 @@ def trigger_in(content: Term) -> Trigger | None:
     if type(content) is CodeTerm:
         return content.as_trigger()
     if type(content) is String:
-        from agentbox.lang.errors import AgentSpeakSyntaxError
-        from agentbox.lang.parser import parse_term
-
         try:
             parsed = parse_term("{" + content.value + "}")
         except AgentSpeakSyntaxError:

@@ -1,4 +1,6 @@
-"""From a parsed program to an agent: the plan library, the configuration, the initial state.
+"""The parts of an agent made from its program: compiled plans, the plan library, the
+configuration, and the clauses and goals that start it (:mod:`agentbox.semantics.loader` puts
+them together with the standard library).
 
 Initial beliefs are added as Jason adds them — each makes a ``+b`` event, beliefs with free
 variables become rules, annotations default to ``source(self)`` — then the initial goals become
@@ -10,14 +12,11 @@ and so they do here.)
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Sequence
-from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from agentbox.lang.ast import (
-    Directive,
-    Goal,
+    CodeTerm,
     Plan,
-    Program,
     Rule,
     String,
     Struct,
@@ -25,7 +24,6 @@ from agentbox.lang.ast import (
     Trigger,
     TriggerOp,
     TriggerType,
-    Var,
     atom,
 )
 from agentbox.lang.errors import display_path
@@ -33,7 +31,8 @@ from agentbox.lang.order import sorted_annots
 from agentbox.semantics.beliefs import SOURCE_SELF, BeliefBase, has_source
 from agentbox.semantics.code import code_terms
 from agentbox.semantics.compile import compile_context, compile_match
-from agentbox.semantics.state import AgentState, Cont, Event
+from agentbox.semantics.literals import event_literal
+from agentbox.semantics.state import Cont, Event
 from agentbox.semantics.terms import free_vars, resolve
 
 if TYPE_CHECKING:
@@ -46,7 +45,6 @@ __all__ = [
     "PlanLibrary",
     "compile_plan",
     "labelled_plan",
-    "load_agent",
 ]
 
 
@@ -104,7 +102,6 @@ class CompiledPlan:
         names = free_vars(lit)
         if plan.context is not None:
             free_vars(plan.context, None, names)
-        from agentbox.lang.ast import CodeTerm
 
         for term in code_terms(CodeTerm(plan.body)):
             free_vars(term, None, names)
@@ -277,28 +274,6 @@ def compile_plan(plan: Plan, index: int) -> CompiledPlan:
     return CompiledPlan(plan, index)
 
 
-def _rule_function(name: str, arity: int, rule_functor: str) -> Callable[..., Term]:
-    """A function defined by a rule: ``f(A1..An)`` is the last argument of ``rule(A1..An,R)``;
-    its arguments may have free variables (Jason's ``RuleToFunction``)."""
-
-    def call(args: tuple[Term, ...], q: Any) -> Term:
-        from agentbox.semantics.errors import ReasoningError
-        from agentbox.semantics.logic import solve_first
-
-        result = Var("#fn_result")
-        goal = Struct(rule_functor, (*args, result))
-        answer = solve_first(goal, {}, q)
-        if answer is None:
-            raise ReasoningError(
-                "function_failed", f"the function {name}/{arity} ({rule_functor}) has no value"
-            )
-        return resolve(result, answer, q)
-
-    from agentbox.semantics.stdlib.registry import mark_unground
-
-    return mark_unground(call)
-
-
 def labelled_plan(plan: Plan) -> Plan:
     """A plan from a source file as Jason's PlanLibrary.add keeps it: its label annotated
     ``source(self)`` (unless it names a source) and ``url("file.asl")``, the file it was read
@@ -332,63 +307,6 @@ def labelled_plan(plan: Plan) -> Plan:
     )
 
 
-def load_agent(
-    program: Program,
-    name: str | None = None,
-    *,
-    extra_beliefs: Iterable[Struct] = (),
-    extra_goals: Iterable[Struct] = (),
-    tick: int = 1,
-) -> AgentState:
-    """The initial state of an agent running ``program``."""
-    from agentbox.semantics.stdlib import registry
-
-    agent_name = name or (
-        Path(program.source).stem if not program.source.startswith("<") else "agent"
-    )
-    functions = dict(registry.FUNCTIONS)
-    warnings: list[str] = []
-    beliefs: list[Struct] = []
-    rules: list[Rule] = []
-    goals: list[Struct] = []
-    plans: list[Plan] = []
-    for item in program.components():
-        if isinstance(item, Struct):
-            beliefs.append(item)
-        elif isinstance(item, Rule):
-            rules.append(item)
-        elif isinstance(item, Goal):
-            goals.append(item.literal)
-        elif isinstance(item, Plan):
-            plans.append(labelled_plan(item))
-        elif isinstance(item, Directive):
-            _directive(item, functions, warnings)
-    beliefs.extend(extra_beliefs)
-    goals.extend(extra_goals)
-
-    config = AgentConfig(
-        agent_name,
-        dict(registry.BODY_ACTIONS),
-        dict(registry.QUERY_ACTIONS),
-        functions,
-        program.source,
-        tick=tick,
-        warnings=tuple(warnings),
-    )
-    library = PlanLibrary.of(plans)
-    from agentbox.semantics.logic import Query
-
-    q = Query(BeliefBase(), config.query_actions, functions)
-    bb = BeliefBase()
-    clauses: list[Struct | Rule] = []
-    for item in program.components():
-        if isinstance(item, Struct | Rule):
-            clauses.append(item)
-    clauses.extend(extra_beliefs)
-    bb, events = add_clauses(bb, clauses, goals, q)
-    return AgentState(config, library, bb, tuple(events), rng=_seed(agent_name))
-
-
 def add_clauses(
     bb: BeliefBase, clauses: Sequence[Struct | Rule], goals: Sequence[Struct], q: Query
 ) -> tuple[BeliefBase, list[Event]]:
@@ -419,50 +337,6 @@ def add_clauses(
         if added is not None:
             events.append(Event(Trigger(TriggerOp.ADD, TriggerType.BELIEF, added)))
     for goal in goals:
-        from agentbox.semantics.rules import event_literal
-
         lit = event_literal(goal, {}, q)
         events.append(Event(Trigger(TriggerOp.ADD, TriggerType.ACHIEVE, lit)))
     return bb, events
-
-
-def _seed(name: str) -> int:
-    """A reproducible seed for an agent's random numbers (reset with .set_random_seed)."""
-    h = 0
-    for ch in name:
-        h = (h * 31 + ord(ch)) & 0xFFFFFFFF
-    return h or 1
-
-
-def _directive(
-    d: Directive, functions: dict[tuple[str, int], Callable[..., Term]], warnings: list[str]
-) -> None:
-    where = f"{d.loc.file}:{d.loc.line}" if d.loc else "?"
-    if d.name == "register_function":
-        args = d.args
-        if len(args) == 3 and isinstance(args[0], String) and isinstance(args[2], String):
-            arity_term = args[1]
-            from agentbox.lang.ast import Number
-
-            if isinstance(arity_term, Number) and isinstance(arity_term.value, int):
-                functions[(args[0].value, arity_term.value)] = _rule_function(
-                    args[0].value, arity_term.value, args[2].value
-                )
-                return
-        if len(args) == 1 and isinstance(args[0], String):
-            warnings.append(
-                f'{where}: register_function("{args[0].value}") names a Java class; ignored'
-            )
-            return
-        raise LoadError(
-            f'{where}: register_function needs ("name", arity, "rule"), e.g. register_function("search.h",2,"h")'
-        )
-    if d.items is not None:
-        if d.name != "namespace":
-            warnings.append(
-                f"{where}: the '{d.name}' block is read as plain plans (goal patterns are not expanded)"
-            )
-        return
-    if d.name in ("include",):
-        return
-    warnings.append(f"{where}: directive '{d.name}' is not known to agentbox; ignored")

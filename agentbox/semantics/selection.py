@@ -31,8 +31,7 @@ from agentbox.semantics.terms import unify
 
 if TYPE_CHECKING:
     from agentbox.semantics.beliefs import BeliefBase
-    from agentbox.semantics.rules import Option
-    from agentbox.semantics.step import Step
+    from agentbox.semantics.step import Option, Step
 
 __all__ = [
     "DEFAULT_PRIORITY",

@@ -18,6 +18,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Any
 
 from agentbox.lang.ast import Formula, Struct, Term, Trigger
+from agentbox.lang.printer import format_term, print_trigger
 from agentbox.semantics.beliefs import BeliefBase
 from agentbox.semantics.pmap import PMap
 from agentbox.semantics.terms import Subst
@@ -140,7 +141,6 @@ class IM:
         return h
 
     def __repr__(self) -> str:
-        from agentbox.lang.printer import print_trigger
 
         return f"IM({print_trigger(self.trigger)}, plan {self.plan.name})"
 
@@ -225,7 +225,6 @@ class Event:
         return h
 
     def __repr__(self) -> str:
-        from agentbox.lang.printer import print_trigger
 
         where = "" if self.intention is None else f" in intention {self.intention.iid}"
         return f"Event({print_trigger(self.trigger)}{where})"
@@ -304,7 +303,6 @@ class Message:
         return hash(self._key())
 
     def __repr__(self) -> str:
-        from agentbox.lang.printer import format_term
 
         return f"Message({self.sender} -> {self.receiver}: {self.ilf} {format_term(self.content)})"
 

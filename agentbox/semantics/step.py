@@ -13,15 +13,32 @@ from typing import TYPE_CHECKING, Any
 
 from agentbox.lang.ast import Struct, Trigger
 from agentbox.semantics.beliefs import BeliefBase
+from agentbox.semantics.logic import Query
 from agentbox.semantics.state import AgentState, Event, Intention, Message, PendingAction, Waiting
+from agentbox.semantics.terms import Subst
 
 if TYPE_CHECKING:
     from agentbox.semantics.logic import Query
     from agentbox.semantics.pmap import PMap
     from agentbox.semantics.program import AgentConfig, CompiledPlan, PlanLibrary
-    from agentbox.semantics.rules import Option
 
-__all__ = ["RULE_NAMES", "Failure", "Step", "Transition", "rule_names"]
+__all__ = ["RULE_NAMES", "Failure", "Option", "Step", "Transition", "rule_names"]
+
+
+class Option:
+    """An applicable plan with the substitution that makes its trigger and context hold."""
+
+    __slots__ = ("effects", "plan", "subst")
+
+    def __init__(self, plan: CompiledPlan, subst: Subst) -> None:
+        self.plan = plan
+        self.subst = subst
+        # with every option wanted: what testing the contexts up to this one left in the step
+        self.effects: tuple[Any, ...] | None = None
+
+    def __repr__(self) -> str:
+        return f"Option({self.plan.name})"
+
 
 # The rules a cycle can fire, in cycle order; a transition records them as a bit set.
 RULE_NAMES: tuple[str, ...] = (
@@ -222,7 +239,6 @@ class Step:
     @staticmethod
     def start(state: AgentState, feedback: tuple[tuple[int, bool, str], ...] = ()) -> Step:
         """A working copy of ``state`` for one cycle (or, with :meth:`next_cycle`, several)."""
-        from agentbox.semantics.logic import Query
 
         s = Step()
         s.config = state.config
@@ -270,7 +286,6 @@ class Step:
         for name in Step.__slots__:
             v = getattr(self, name)
             setattr(c, name, v)
-        from agentbox.semantics.logic import Query
 
         c.query = Query.of(self.beliefs, self.config)
         c.query.step = c

@@ -38,7 +38,9 @@ from agentbox.lang.ast import (
     Var,
 )
 from agentbox.lang.order import order_key, sorted_annots
+from agentbox.lang.printer import format_term
 from agentbox.lang.tails import join_annots, split_tail
+from agentbox.semantics.code import code_terms, map_code, skeleton
 from agentbox.semantics.errors import ReasoningError
 
 __all__ = [
@@ -51,7 +53,10 @@ __all__ = [
     "free_vars",
     "is_fresh",
     "resolve",
+    "resolve_code",
+    "settle",
     "substitute",
+    "substitute_code",
     "unify",
 ]
 
@@ -181,8 +186,6 @@ def resolve(t: Term, s: Subst, ev: Evaluator | None = None) -> Term:
     if tt is Not:
         return Not(resolve(t.operand, s, ev), t.loc)  # type: ignore[attr-defined]
     if tt is CodeTerm:
-        from agentbox.semantics.code import resolve_code
-
         return resolve_code(t, s, ev)  # type: ignore[arg-type]
     return t
 
@@ -206,12 +209,9 @@ def arith_value(t: Term, s: Subst, ev: Evaluator | None = None) -> int | float:
     if type(v) is Number:
         return v.value
     if not v.ground:
-        from agentbox.lang.printer import format_term
-
         raise ReasoningError(
             "arithmetic_error", f"cannot evaluate {format_term(v)}: a variable has no value"
         )
-    from agentbox.lang.printer import format_term
 
     raise ReasoningError("arithmetic_error", f"{format_term(v)} is not a number")
 
@@ -384,8 +384,6 @@ def _unify_code(a: CodeTerm, b: CodeTerm, s: Subst, ev: Evaluator | None) -> boo
     (``{ +!G }`` with ``{ +!g(1)[source(self)] }`` binds G). In a body, a formula that is a
     variable stands for any one formula, and as the last formula for all the rest (``{ H; R }``
     with ``{ a; b; c }``: ``H = { a }``, ``R = { b; c }``), as Jason's plan bodies unify."""
-    from agentbox.semantics.code import skeleton
-
     if type(a.code) is tuple and type(b.code) is tuple:
         body_a: tuple[Any, ...] = a.code
         body_b: tuple[Any, ...] = b.code
@@ -651,8 +649,6 @@ def free_vars(t: Term, s: Subst | None = None, out: list[str] | None = None) -> 
         elif tx is UnaryMinus or tx is Not:
             stack.append(x.operand)
         elif tx is CodeTerm:
-            from agentbox.semantics.code import code_terms
-
             stack.extend(reversed(list(code_terms(x))))
     return out
 
@@ -707,7 +703,42 @@ def substitute(t: Term, mapping: dict[str, Term]) -> Term:
     if tt is Not:
         return Not(substitute(t.operand, mapping), t.loc)  # type: ignore[attr-defined]
     if tt is CodeTerm:
-        from agentbox.semantics.code import substitute_code
-
         return substitute_code(t, mapping)  # type: ignore[arg-type]
     return t
+
+
+def resolve_code(t: CodeTerm, s: Subst, ev: Evaluator | None) -> CodeTerm:
+    """The plan term ``t`` with every term in it instantiated under ``s``."""
+    return map_code(t, lambda x: resolve(x, s, ev))
+
+
+def substitute_code(t: CodeTerm, mapping: dict[str, Term]) -> CodeTerm:
+    """The plan term ``t`` with its variables renamed by ``mapping``."""
+    return map_code(t, lambda x: substitute(x, mapping))
+
+
+def settle(s: Subst, q: Evaluator | None) -> Subst:
+    """Keep a plan's substitution canonical after a query: bindings of the query's own
+    (renamed-apart) variables are folded into the plan's, and any such variable still unbound
+    is renamed ``#n`` after the variables the plan already knows."""
+    extra = [k for k in s if k[0] == FRESH and k[1] == "r"]
+    if not extra:
+        return s
+    out: Subst = {}
+    for k, v in s.items():
+        if k[0] == FRESH and k[1] == "r":
+            continue
+        out[k] = resolve(v, s, q)
+    leftovers: list[str] = []
+    for k in sorted(out):
+        v = out[k]
+        if not v.ground:
+            for name in free_vars(v):
+                if name[0] == FRESH and name[1] == "r" and name not in leftovers:
+                    leftovers.append(name)
+    if leftovers:
+        used = [int(k[1:]) for k in out if k[0] == FRESH and k[1:].isdigit()]
+        start = max(used, default=0) + 1
+        renaming: dict[str, Term] = {n: Var(f"{FRESH}{start + i}") for i, n in enumerate(leftovers)}
+        out = {k: substitute(v, renaming) for k, v in out.items()}
+    return out

@@ -13,6 +13,7 @@ from agentbox.runtime.models import Model, ModelError, load_model
 from agentbox.runtime.trace import write_trace
 from agentbox.verify.checking import Verification, check_property
 from agentbox.verify.explain import explain, format_steps
+from agentbox.verify.html import write_viewer
 from agentbox.verify.properties import Property, PropertyFileError, expand, load_properties
 from checker import Fairness, LTLSyntaxError, ProgressInfo, UnknownAtom, Verdict, parse
 from checker.ltl.syntax import atoms as formula_atoms
@@ -287,8 +288,6 @@ def _write_files(
             write_trace(path, doc)
             err.write(f"agentbox: wrote the counterexample of {name} to {path}\n")
         if html_file is not None:
-            from agentbox.verify.html import write_viewer
-
             path = _per_property(html_file, name) if several else Path(html_file)
             write_viewer(path, doc)
             err.write(f"agentbox: wrote the viewer of {name}'s counterexample to {path}\n")

@@ -24,6 +24,7 @@ from agentbox.runtime.runner import Runner, RunOptions
 from agentbox.semantics.selection import Selection, selection_named
 from agentbox.semantics.step import Step, Transition
 from agentbox.verify.checking import build_system, checking_model
+from agentbox.verify.commands import read_trace
 from agentbox.verify.world import CheckingModel
 
 __all__ = ["Replay", "replay_command", "replay_in_checker", "replay_on_runtime"]
@@ -208,7 +209,6 @@ def replay_in_checker(doc: dict[str, Any]) -> Replay:
 
 def replay_command(path: str, *, quiet: bool = False, out: TextIO | None = None) -> int:
     """``agentbox replay TRACE.json``: 0 when every step matches, 1 at the first that does not."""
-    from agentbox.verify.commands import read_trace
 
     out = out or sys.stdout
     doc = read_trace(path)

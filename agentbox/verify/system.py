@@ -19,7 +19,6 @@ from typing import Any
 from agentbox.lang.ast import Struct, Trigger, TriggerOp, TriggerType
 from agentbox.semantics.beliefs import SOURCE_PERCEPT
 from agentbox.semantics.cycle import reason
-from agentbox.semantics.rules import Option
 from agentbox.semantics.selection import (
     DEFAULT_PRIORITY,
     AllChoices,
@@ -30,7 +29,7 @@ from agentbox.semantics.selection import (
     priority_order,
 )
 from agentbox.semantics.state import AgentState
-from agentbox.semantics.step import Step
+from agentbox.semantics.step import Option, Step
 from agentbox.verify.atoms import Predicate, evaluator
 from agentbox.verify.states import FEATURES, NOTHING, LastStep, State
 from agentbox.verify.world import CheckingModel

@@ -16,7 +16,7 @@ from hypothesis import strategies as st
 
 from agentbox.lang.parser import parse_program
 from agentbox.runtime.agent import Agent
-from agentbox.semantics.program import load_agent
+from agentbox.semantics.loader import load_agent
 
 FIXTURE = Path(__file__).parent / "fixtures" / "route_in_agentspeak.asl"
 SIZE = 4

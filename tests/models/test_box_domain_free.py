@@ -11,7 +11,7 @@ from agentbox.lang.parser import parse_file
 from agentbox.runtime.agent import Agent
 from agentbox.runtime.environment import Environment
 from agentbox.runtime.runner import Runner, RunOptions
-from agentbox.semantics.program import load_agent
+from agentbox.semantics.loader import load_agent
 
 AGENT = Path(__file__).parent / "warehouse" / "agent.asl"
 AISLES = "abcdef"

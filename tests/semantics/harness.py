@@ -8,7 +8,7 @@ from collections.abc import Callable
 from agentbox.lang.ast import Struct
 from agentbox.lang.parser import parse_program, parse_term
 from agentbox.semantics.cycle import run_cycle
-from agentbox.semantics.program import load_agent
+from agentbox.semantics.loader import load_agent
 from agentbox.semantics.selection import JasonSelection, Selection
 from agentbox.semantics.state import AgentState
 from agentbox.semantics.step import Transition

@@ -14,7 +14,7 @@ import pytest
 from agentbox.lang.ast import String, Struct, Trigger, TriggerOp, TriggerType, atom
 from agentbox.lang.parser import parse_program, parse_term
 from agentbox.semantics.cycle import run_cycle
-from agentbox.semantics.program import load_agent
+from agentbox.semantics.loader import load_agent
 from agentbox.semantics.state import AgentState, Event, Intention, Message
 
 

@@ -7,7 +7,7 @@ from __future__ import annotations
 from agentbox.lang.parser import parse_program, parse_term
 from agentbox.lang.printer import format_term, jason_text
 from agentbox.semantics.cycle import reason, run_cycle
-from agentbox.semantics.program import load_agent
+from agentbox.semantics.loader import load_agent
 from agentbox.semantics.selection import JasonSelection
 from agentbox.semantics.state import AgentState, Message
 from agentbox.semantics.step import Step

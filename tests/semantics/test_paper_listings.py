@@ -22,7 +22,7 @@ from agentbox.lang.ast import Struct
 from agentbox.lang.parser import parse_program, parse_term
 from agentbox.lang.printer import format_term
 from agentbox.semantics.cycle import run_cycle
-from agentbox.semantics.program import load_agent
+from agentbox.semantics.loader import load_agent
 from agentbox.semantics.selection import JasonSelection, PrioritySelection, Selection
 from agentbox.semantics.state import AgentState
 

@@ -15,7 +15,7 @@ from agentbox.lang.ast import ListTerm, Number, String, Struct, Term, Var, atom
 from agentbox.lang.order import sorted_annots
 from agentbox.lang.parser import parse_program, parse_term
 from agentbox.semantics.cycle import JASON, cycle, run_cycle
-from agentbox.semantics.program import load_agent
+from agentbox.semantics.loader import load_agent
 from agentbox.semantics.selection import AllChoices, Selection
 from agentbox.semantics.state import AgentState
 from agentbox.semantics.step import Transition

@@ -15,8 +15,9 @@ import pytest
 from agentbox.lang.ast import Struct, Term, Trigger
 from agentbox.lang.parser import parse_program, parse_term
 from agentbox.lang.printer import format_term, print_body, print_trigger
+from agentbox.semantics.control import ForEach, Loop
 from agentbox.semantics.cycle import run_cycle
-from agentbox.semantics.program import load_agent
+from agentbox.semantics.loader import load_agent
 from agentbox.semantics.rules import appl_pl, rel_pl
 from agentbox.semantics.state import IM, AgentState, Event, Intention, Message
 from agentbox.semantics.step import Step, Transition
@@ -71,10 +72,9 @@ def annots(e: Event) -> set[str]:
 
 
 def formula_text(f: object) -> str:
-    name = type(f).__name__
-    if name == "_Loop":
+    if isinstance(f, Loop):
         return "<while>"
-    if name == "_ForEach":
+    if isinstance(f, ForEach):
         return "<for>"
     return print_body((f,))  # type: ignore[arg-type]
 

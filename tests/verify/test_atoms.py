@@ -8,7 +8,7 @@ import pytest
 
 from agentbox.lang.ast import Number, Struct
 from agentbox.lang.parser import parse_program
-from agentbox.semantics.program import load_agent
+from agentbox.semantics.loader import load_agent
 from agentbox.semantics.selection import JasonSelection, PrioritySelection, Selection
 from agentbox.verify.atoms import features
 from agentbox.verify.properties import expand

@@ -1,6 +1,7 @@
 """Jason's standard library of internal actions and functions, by family.
 
-Importing this package registers everything in :mod:`agentbox.semantics.stdlib.registry`.
+Importing this package registers everything in :mod:`agentbox.semantics.registry`
+(:mod:`agentbox.semantics.loader` does, before it loads an agent).
 """
 
 from agentbox.semantics.stdlib import arith as _arith  # noqa: F401
@@ -13,9 +14,8 @@ from agentbox.semantics.stdlib import kqml as _kqml  # noqa: F401
 from agentbox.semantics.stdlib import lists as _lists  # noqa: F401
 from agentbox.semantics.stdlib import plans as _plans  # noqa: F401
 from agentbox.semantics.stdlib import queries as _queries  # noqa: F401
-from agentbox.semantics.stdlib import registry
 from agentbox.semantics.stdlib import search as _search  # noqa: F401
 from agentbox.semantics.stdlib import strings as _strings  # noqa: F401
 from agentbox.semantics.stdlib import terms as _terms  # noqa: F401
 
-__all__ = ["registry"]
+__all__: list[str] = []

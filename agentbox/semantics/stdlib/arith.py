@@ -27,8 +27,8 @@ from agentbox.lang.ast import ListTerm, Number, String, Term, Var
 from agentbox.semantics.calls import Call
 from agentbox.semantics.errors import ReasoningError
 from agentbox.semantics.logic import Query
+from agentbox.semantics.registry import body_action, function, internal_action
 from agentbox.semantics.stdlib.collections import object_size
-from agentbox.semantics.stdlib.registry import body_action, function, internal_action
 from agentbox.semantics.stdlib.terms import (
     check_arity,
     number_value,

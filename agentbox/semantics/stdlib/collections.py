@@ -37,7 +37,7 @@ from agentbox.lang.order import order_key
 from agentbox.lang.printer import format_term
 from agentbox.semantics.errors import INTERNAL_ACTION, ReasoningError
 from agentbox.semantics.logic import Query
-from agentbox.semantics.stdlib.registry import internal_action
+from agentbox.semantics.registry import internal_action
 from agentbox.semantics.stdlib.terms import (
     check_arity,
     number_value,

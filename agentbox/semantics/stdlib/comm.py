@@ -12,8 +12,8 @@ from agentbox.lang.ast import ListTerm, Number, String, Struct, Term, atom
 from agentbox.lang.printer import jason_text
 from agentbox.semantics.calls import Call
 from agentbox.semantics.errors import INTERNAL_ACTION, ReasoningError
-from agentbox.semantics.messages import PERFORMATIVES, send
-from agentbox.semantics.stdlib.registry import body_action
+from agentbox.semantics.messages import PERFORMATIVES, Answers, send
+from agentbox.semantics.registry import body_action
 from agentbox.semantics.stdlib.terms import check_arity, wrong_argument
 
 __all__ = ["BROADCAST"]
@@ -109,8 +109,6 @@ def send_action(call: Call) -> bool:
         ids.append(send(step, r, ilf, content, in_reply_to, sync=synchronous))
     if synchronous and ids:
         if type(args[0]) is ListTerm:  # asked of several: the list of their answers
-            from agentbox.semantics.messages import Answers
-
             call.suspend("answer", until, Answers(tuple(ids)))
         else:
             call.suspend("answer", until, ids[0])

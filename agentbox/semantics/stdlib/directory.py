@@ -15,7 +15,7 @@ from agentbox.lang.ast import ListTerm, String, Term, atom
 from agentbox.lang.printer import jason_text
 from agentbox.semantics.calls import Call
 from agentbox.semantics.errors import INTERNAL_ACTION, ReasoningError
-from agentbox.semantics.stdlib.registry import body_action
+from agentbox.semantics.registry import body_action
 from agentbox.semantics.stdlib.terms import check_arity
 
 __all__: list[str] = []

@@ -23,15 +23,25 @@ from agentbox.lang.ast import (
     Var,
     atom,
 )
-from agentbox.lang.printer import jason_text
+from agentbox.lang.printer import format_term, jason_text
 from agentbox.semantics.calls import Call
-from agentbox.semantics.code import code_terms, resolve_code, substitute_code
+from agentbox.semantics.code import code_terms
 from agentbox.semantics.errors import IA_FAILED, INTERNAL_ACTION, WRONG_ARGUMENTS, ReasoningError
+from agentbox.semantics.failure import generate_goal_deletion
+from agentbox.semantics.kernel import advance, clr_int
 from agentbox.semantics.logic import Query, solve_first
+from agentbox.semantics.registry import body_action, internal_action
 from agentbox.semantics.state import IM, Event, Intention, Waiting
-from agentbox.semantics.stdlib.registry import body_action, internal_action
 from agentbox.semantics.step import Step
-from agentbox.semantics.terms import Subst, free_vars, resolve, substitute, unify
+from agentbox.semantics.terms import (
+    Subst,
+    free_vars,
+    resolve,
+    resolve_code,
+    substitute,
+    substitute_code,
+    unify,
+)
 
 __all__ = ["drop_desire", "drop_intentions_with"]
 
@@ -226,8 +236,6 @@ def succeed_goal(call: Call) -> bool:
     Jason's ``succeed_goal``, this holds for the intentions in events, running, waiting for an
     action, a ``.wait``, an answer or a ``.resume`` (those go back to the queue) and the current
     one; an event ``+!G`` not yet handled is removed (its intention goes on past ``!G``)."""
-    from agentbox.semantics.rules import _advance, clr_int
-
     step = call.step
     goal = _one_goal(call)
     q = call.query
@@ -239,11 +247,11 @@ def succeed_goal(call: Call) -> bool:
         ims = i.ims[:k]
         if not ims:
             return None
-        return clr_int(step, Intention(i.iid, (*ims[:-1], _advance(ims[-1]))))
+        return clr_int(step, Intention(i.iid, (*ims[:-1], advance(ims[-1]))))
 
     def past_event(i: Intention) -> Intention | None:
         """``i``, which posted ``!G``, past it."""
-        return clr_int(step, i.replace_top(_advance(i.top)))
+        return clr_int(step, i.replace_top(advance(i.top)))
 
     resumed: list[Intention | None] = []
     events: list[Event] = []
@@ -292,8 +300,6 @@ def fail_goal(call: Call) -> bool:
     ``G`` fails as if its plan had failed, wherever it is pursued (as ``.succeed_goal``); an
     event ``+!G`` not yet handled becomes ``-!G`` (Jason's ``fail_goal.dropInEvent``). As in
     Jason the ``-!G`` event has no ``error`` annotations (``addAnnotsToFailEvent`` adds none)."""
-    from agentbox.lang.printer import format_term
-    from agentbox.semantics.rules import generate_goal_deletion
 
     step = call.step
     goal = _one_goal(call)
@@ -451,8 +457,6 @@ def suspend(call: Call) -> bool:
 def resume(call: Call) -> bool:
     """``.resume(G)``: suspended intentions that have ``G`` go on: back to the queue, to what
     they were waiting for, or their event back to the queue of events."""
-    from agentbox.semantics.rules import _advance
-
     goal = _one_goal(call)
     step = call.step
     q = call.query
@@ -468,12 +472,12 @@ def resume(call: Call) -> bool:
         i = w.intention
         key = w.key
         if key is None:  # suspended at its own .suspend: it goes on past it
-            step.running += (i.replace_top(_advance(i.top)),)
+            step.running += (i.replace_top(advance(i.top)),)
         elif e is not None:
             step.events += (e,)
         elif type(key) is Waiting:  # it was waiting: it waits again, unless its time is over
             if key.reason == "wait" and 0 < key.until <= step.clock:
-                step.running += (i.replace_top(_advance(i.top)),)
+                step.running += (i.replace_top(advance(i.top)),)
             else:
                 keep.append(key)
         else:

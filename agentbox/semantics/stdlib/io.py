@@ -7,8 +7,8 @@ from typing import Any
 from agentbox.lang.ast import String, Term, Var
 from agentbox.semantics.calls import Call
 from agentbox.semantics.errors import INTERNAL_ACTION, ReasoningError
+from agentbox.semantics.registry import body_action
 from agentbox.semantics.stdlib.formatting import FormatError, java_format
-from agentbox.semantics.stdlib.registry import body_action
 from agentbox.semantics.stdlib.terms import wrong_argument
 from agentbox.semantics.stdlib.text import text_of
 

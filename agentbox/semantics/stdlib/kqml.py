@@ -11,7 +11,7 @@ from agentbox.lang.ast import CodeTerm, ListTerm, Plan, Struct, Term, Var, atom
 from agentbox.lang.order import sorted_annots
 from agentbox.semantics.logic import Query, matches
 from agentbox.semantics.messages import nested_source
-from agentbox.semantics.stdlib.registry import internal_action
+from agentbox.semantics.registry import internal_action
 from agentbox.semantics.stdlib.terms import check_arity
 from agentbox.semantics.terms import Subst, free_vars, resolve, substitute, unify
 

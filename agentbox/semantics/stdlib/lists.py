@@ -21,9 +21,9 @@ from agentbox.lang.order import order_key
 from agentbox.semantics.calls import Call
 from agentbox.semantics.errors import INTERNAL_ACTION, ReasoningError
 from agentbox.semantics.logic import Query
+from agentbox.semantics.registry import body_action, internal_action
 from agentbox.semantics.stdlib.arith import next_int
 from agentbox.semantics.stdlib.collections import object_elements, object_size, sorted_unique
-from agentbox.semantics.stdlib.registry import body_action, internal_action
 from agentbox.semantics.stdlib.terms import (
     check_arity,
     number_value,

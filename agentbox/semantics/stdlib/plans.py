@@ -25,14 +25,17 @@ from agentbox.lang.ast import (
     Var,
     atom,
 )
+from agentbox.lang.errors import AgentSpeakSyntaxError
 from agentbox.lang.order import sorted_annots
+from agentbox.lang.parser import parse_plan, parse_program, parse_term
 from agentbox.lang.printer import format_term, jason_text
 from agentbox.semantics.beliefs import SOURCE_SELF, has_source
 from agentbox.semantics.calls import Call
 from agentbox.semantics.errors import INTERNAL_ACTION, ReasoningError
-from agentbox.semantics.program import PlanLibrary, labelled_plan
+from agentbox.semantics.messages import trigger_in
+from agentbox.semantics.program import PlanLibrary, add_clauses, labelled_plan
+from agentbox.semantics.registry import body_action
 from agentbox.semantics.state import Event
-from agentbox.semantics.stdlib.registry import body_action
 from agentbox.semantics.stdlib.terms import check_arity, wrong_argument
 from agentbox.semantics.terms import FRESH, free_vars, substitute, unify
 
@@ -48,9 +51,6 @@ def _plans_of(t: Term) -> list[Plan]:
     if type(t) is CodeTerm and isinstance(t.code, Plan):
         return [t.code]
     if type(t) is String:
-        from agentbox.lang.errors import AgentSpeakSyntaxError
-        from agentbox.lang.parser import parse_plan
-
         try:
             return [parse_plan(t.value, "<.add_plan>")]
         except AgentSpeakSyntaxError as e:
@@ -132,8 +132,6 @@ def _label_name(t: Term, action: str) -> str:
         return t.functor
     if type(t) is String and t.value.startswith("@"):
         # jason/stdlib/remove_plan.java: "@label", as in the Jason book
-        from agentbox.lang.errors import AgentSpeakSyntaxError
-        from agentbox.lang.parser import parse_term
 
         try:
             parsed = parse_term(t.value[1:])
@@ -179,7 +177,6 @@ def relevant_plans(call: Call) -> bool:
     plans (as plan terms) whose trigger unifies with ``+!g`` (given a ``source(_)`` when it has
     no source, as Jason does); an optional third argument gets their labels, annotations
     included (Jason 3.3 no longer removes the sources: its askHow plan does)."""
-    from agentbox.semantics.messages import trigger_in
 
     args = call.args
     check_arity(".relevant_plans", args, 2, 3)
@@ -285,8 +282,6 @@ def assertz(call: Call) -> bool:
 def list_plans(call: Call) -> bool:
     """``.list_plans`` prints every plan of the library, ``.list_plans({+!g(_)})`` those whose
     trigger unifies with the one given (Jason's ``list_plans.java``), a plan per line."""
-    from agentbox.lang.printer import format_term
-    from agentbox.semantics.messages import trigger_in
 
     args = call.args
     check_arity(".list_plans", args, 0, 1)
@@ -312,9 +307,6 @@ def include(call: Call) -> bool:
     goals into the running agent (into the namespace NS, as the ``include`` directive does);
     the file is looked up beside the plan's own file, then on the include path (Jason's
     ``include.java``)."""
-    from agentbox.lang.errors import AgentSpeakSyntaxError
-    from agentbox.lang.parser import parse_program
-    from agentbox.semantics.program import add_clauses
 
     args = call.args
     check_arity(".include", args, 1, 2)

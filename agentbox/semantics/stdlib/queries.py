@@ -12,8 +12,8 @@ from collections.abc import Iterator
 
 from agentbox.lang.ast import BinOp, ListTerm, Number, String, Term, UnaryMinus, atom
 from agentbox.semantics.logic import Query, solve
+from agentbox.semantics.registry import function, internal_action
 from agentbox.semantics.stdlib.collections import sorted_unique
-from agentbox.semantics.stdlib.registry import function, internal_action
 from agentbox.semantics.stdlib.terms import check_arity, show, wrong_argument
 from agentbox.semantics.terms import Subst, deref, resolve, unify
 

@@ -23,7 +23,7 @@ from agentbox.lang.printer import format_term
 from agentbox.semantics.dependencies import Reads, reads
 from agentbox.semantics.errors import INTERNAL_ACTION, ReasoningError
 from agentbox.semantics.logic import Query, solve, solve_first
-from agentbox.semantics.stdlib.registry import internal_action
+from agentbox.semantics.registry import internal_action
 from agentbox.semantics.terms import Subst, resolve, unify
 
 __all__ = ["a_star"]

@@ -19,7 +19,7 @@ from collections.abc import Callable, Iterator
 from agentbox.lang.ast import Number, String, Term, Var
 from agentbox.semantics.errors import INTERNAL_ACTION, UNKNOWN, ReasoningError
 from agentbox.semantics.logic import Query
-from agentbox.semantics.stdlib.registry import internal_action
+from agentbox.semantics.registry import internal_action
 from agentbox.semantics.stdlib.terms import (
     check_arity,
     plain_text,

@@ -14,10 +14,12 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from agentbox.lang.ast import CodeTerm, ListTerm, Number, Rule, String, Struct, Term, Var, atom
+from agentbox.lang.errors import AgentSpeakSyntaxError
+from agentbox.lang.parser import parse_term
 from agentbox.lang.printer import jason_text
 from agentbox.semantics.errors import INTERNAL_ACTION, ReasoningError
 from agentbox.semantics.logic import Query
-from agentbox.semantics.stdlib.registry import internal_action
+from agentbox.semantics.registry import internal_action
 from agentbox.semantics.terms import Subst, resolve, unify
 
 __all__ = [
@@ -251,9 +253,6 @@ def term2string(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
             yield s1
         return
     if t_free and type(text) is String:
-        from agentbox.lang.errors import AgentSpeakSyntaxError
-        from agentbox.lang.parser import parse_term
-
         source: str = text.value
         try:
             parsed = parse_term(source)

@@ -10,11 +10,11 @@ import pytest
 from agentbox.lang.ast import Var
 from agentbox.lang.parser import parse_formula
 from agentbox.lang.printer import format_term
+from agentbox.semantics import registry
 from agentbox.semantics.beliefs import BeliefBase
 from agentbox.semantics.errors import ReasoningError
 from agentbox.semantics.logic import Query, solve
 from agentbox.semantics.pmap import PMap
-from agentbox.semantics.stdlib import registry
 from agentbox.semantics.terms import resolve
 from tests.semantics.harness import Run, run
 

@@ -7,8 +7,8 @@ import math
 import pytest
 
 from agentbox.lang.ast import ListTerm, Number, String, atom
+from agentbox.semantics import registry
 from agentbox.semantics.errors import ReasoningError
-from agentbox.semantics.stdlib import registry
 from agentbox.semantics.stdlib.arith import next_double, next_int, splitmix64
 from tests.semantics.stdlib.helpers import FakeStep, ask, error, failure, prints, query
 

@@ -325,7 +325,7 @@ def test_an_unanswerable_question_among_several_gives_false_in_the_list() -> Non
 def test_a_timeout_gives_the_answers_received_so_far() -> None:
     from agentbox.lang.parser import parse_program, parse_term
     from agentbox.semantics.cycle import run_cycle
-    from agentbox.semantics.program import load_agent
+    from agentbox.semantics.loader import load_agent
 
     src = "!g.\n+!g <- .send([b, c], askOne, v(X), A, 100); .print(A).\n"
     state = load_agent(parse_program(src, "a.asl"), "a")

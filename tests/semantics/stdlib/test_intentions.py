@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from agentbox.lang.parser import parse_program
 from agentbox.semantics.cycle import run_cycle
-from agentbox.semantics.program import load_agent
+from agentbox.semantics.loader import load_agent
 from agentbox.semantics.selection import JasonSelection
 from agentbox.semantics.state import AgentState
 from tests.semantics.harness import Run, run

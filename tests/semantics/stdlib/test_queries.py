@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from agentbox.lang.ast import Number
 from agentbox.lang.parser import parse_term
-from agentbox.semantics.stdlib import registry
+from agentbox.semantics import registry
 from tests.semantics.stdlib.helpers import error, prints, query
 
 # (Jason's documentation lists c(100) twice; a belief base holds a belief once)

@@ -8,7 +8,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from agentbox.lang.printer import format_term
-from agentbox.semantics.stdlib import registry
+from agentbox.semantics import registry
 from tests.semantics.harness import run
 
 NAMES = sorted(set(registry.QUERY_ACTIONS) | set(registry.BODY_ACTIONS))

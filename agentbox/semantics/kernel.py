@@ -1,0 +1,127 @@
+"""Operations on intentions that the rules, the internal actions and message handling share:
+move a plan past its formula, put an intention back in the queue, and ClrInt — pop finished
+plans, giving a subgoal's results to the plan that posted it.
+"""
+
+from __future__ import annotations
+
+from agentbox.lang.ast import Deed, DeedKind, Trigger, Var
+from agentbox.semantics.logic import Query
+from agentbox.semantics.state import IM, Intention
+from agentbox.semantics.step import CLR_INT, Step
+from agentbox.semantics.terms import FRESH, Subst, free_vars, resolve, substitute, unify
+
+__all__ = ["advance", "call_names", "clr_int", "join_values", "proceed", "requeue"]
+
+
+def advance(im: IM, s: Subst | None = None) -> IM:
+    """``im`` past its current formula."""
+    return im.with_body(im.body.next if im.body is not None else None, s)
+
+
+def proceed(step: Step, i: Intention, top: IM) -> None:
+    """The intention goes on with ``top`` as its top plan: back in the queue, cleared."""
+    requeue(step, i.replace_top(top))
+
+
+def requeue(step: Step, i: Intention) -> None:
+    cleared = clr_int(step, i)
+    if cleared is not None:
+        step.running += (cleared,)
+
+
+def clr_int(step: Step, i: Intention) -> Intention | None:
+    """ClrInt: pop finished plans off the intention. A finished subgoal gives its results to
+    the plan that called it, whose goal formula is then done; a finished ``-!g`` plan stands for
+    the goal that failed (the plans above that goal are discarded). None when the whole
+    intention is done."""
+    ims = list(i.ims)
+    q = step.query
+    cleared = False
+    while ims:
+        top = ims[-1]
+        if top.body is not None:
+            break
+        ims.pop()
+        cleared = True
+        if not ims:
+            break
+        t = top.trigger
+        if t.is_goal and not t.is_addition:
+            unwind_failure(ims, t, q)
+            if not ims:
+                break
+        caller = ims[-1]
+        if caller.body is not None:
+            ims[-1] = caller.with_body(caller.body.next, join_values(caller, top, q))
+    if cleared:
+        step.fired |= CLR_INT
+    if not ims:
+        return None
+    if not cleared:
+        return i
+    # an intention that was atomic keeps the atomic slot until SelInt next takes it (Jason)
+    return Intention(i.iid, tuple(ims), i.atomic)
+
+
+def unwind_failure(ims: list[IM], fail: Trigger, q: Query) -> None:
+    """After a ``-!g`` plan: drop the plans above the failed goal ``g`` and ``g``'s own."""
+    lit = fail.literal
+    im = ims[-1]
+    if im.body is None or not (
+        isinstance(im.body.formula, Deed)
+        and im.body.formula.kind is DeedKind.ACHIEVE
+        and unify(resolve(im.body.formula.term, im.subst, q), lit, {}, q) is not None
+    ):
+        im = ims.pop()
+        while (
+            ims
+            and not (im.trigger.is_goal and unify(im.trigger.literal, lit, {}, q) is not None)
+            and not (
+                ims[-1].body is not None
+                and isinstance(ims[-1].body.formula, Deed)
+                and ims[-1].body.formula.kind is DeedKind.ACHIEVE
+                and unify(resolve(ims[-1].body.formula.term, ims[-1].subst, q), lit, {}, q)
+                is not None
+            )
+        ):
+            im = ims.pop()
+
+
+def join_values(caller: IM, callee: IM | None, q: Query) -> Subst:
+    """Jason's joinRenamedVarsIntoIntentionUnifier: the caller's variables that its goal left
+    unbound get the values the subgoal's plan gave them."""
+    names = call_names(caller, q)
+    if not names or callee is None:
+        return caller.subst
+    s = dict(caller.subst)
+    ret = callee.ret
+    changed = False
+    for k, name in enumerate(names, 1):
+        source_term = ret[k - 1] if ret is not None else Var(f"{FRESH}{k}")
+        value = resolve(source_term, callee.subst, q)
+        if type(value) is Var and value.name[0] == FRESH:
+            continue  # still unbound in the subgoal
+        if not value.ground:
+            # variables of the subgoal's plan stay free: rename them apart for the caller
+            inner = [n for n in free_vars(value) if n not in caller.plan.var_names]
+            if inner:
+                used = [int(x[1:]) for x in s if x[0] == FRESH and x[1:].isdigit()]
+                start = max(used, default=0) + 1
+                value = substitute(
+                    value, {n: Var(f"{FRESH}{start + j}") for j, n in enumerate(inner)}
+                )
+        s[name] = value
+        changed = True
+    return s if changed else caller.subst
+
+
+def call_names(caller: IM, q: Query) -> list[str]:
+    """The caller's variables that its current goal left unbound: ``#1``, ``#2``... in the event."""
+    if caller.body is None:
+        return []
+    f = caller.body.formula
+    if not isinstance(f, Deed):
+        return []
+    lit = resolve(f.term, caller.subst, q)
+    return free_vars(lit)

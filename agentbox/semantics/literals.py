@@ -1,0 +1,82 @@
+"""The literals a plan body posts as events, and how terms and triggers are shown in errors.
+
+A goal or belief posted by a body formula is instantiated, its free variables renamed ``#1``...
+(so that they cannot clash with the plan that handles it) and annotated ``source(self)``.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from agentbox.lang.ast import Struct, Term, Trigger, Var
+from agentbox.lang.order import sorted_annots
+from agentbox.lang.printer import format_term, print_trigger
+from agentbox.semantics.beliefs import SOURCE_SELF, has_source
+from agentbox.semantics.compile import compile_builder
+from agentbox.semantics.errors import ReasoningError
+from agentbox.semantics.logic import Query
+from agentbox.semantics.terms import FRESH, Subst, free_vars, substitute
+
+__all__ = ["event_literal", "fresh_names", "loc_of", "show", "trigger_text"]
+
+
+def fresh_names(names: list[str]) -> dict[str, Term]:
+    """The canonical renaming of an event's free variables: ``#1``, ``#2``... in order."""
+    return {n: Var(f"{FRESH}{i}") for i, n in enumerate(names, 1)}
+
+
+_SELF_ONLY = (SOURCE_SELF,)
+
+
+_BUILDERS: dict[int, tuple[Term, Any]] = {}
+
+
+def _builder(term: Term) -> Any:
+    """The compiled instantiation of a body formula's term as an event literal (cached by
+    identity): a literal written without annotations gets ``source(self)`` as it is built."""
+    entry = _BUILDERS.get(id(term))
+    if entry is None or entry[0] is not term:
+        plain = type(term) is Struct and not term.annots
+        entry = _BUILDERS[id(term)] = (term, compile_builder(term, _SELF_ONLY if plain else ()))
+    return entry[1]
+
+
+def event_literal(term: Term, s: Subst, q: Query) -> Struct:
+    """The literal of a goal or belief event posted by a body formula: instantiated, its free
+    variables renamed ``#1``... so that they cannot clash with the plan that handles it, and
+    annotated ``source(self)`` unless it names a source."""
+    entry = _BUILDERS.get(id(term))
+    lit = (entry[1] if entry is not None and entry[0] is term else _builder(term))(s, q)
+    if type(lit) is not Struct:
+        raise ReasoningError(
+            "body_var_without_value" if type(lit) is Var else "body_var_not_literal",
+            f"{show(lit)} is not a literal",
+        )
+    if not lit.ground:
+        names = free_vars(lit)
+        if names:
+            lit = substitute(lit, fresh_names(names))
+    st: Struct = lit
+    annots = st.annots
+    if annots is _SELF_ONLY:  # attached by the builder
+        return st
+    if not annots:
+        return Struct(st.functor, st.args, _SELF_ONLY, st.negated, st.ns, st.loc)
+    if not has_source(st):
+        st = st.with_annots(sorted_annots((*annots, SOURCE_SELF)))
+    return st
+
+
+def show(t: Any) -> str:
+
+    return format_term(t) if not isinstance(t, str) else t
+
+
+def trigger_text(t: Trigger) -> str:
+
+    return print_trigger(t)
+
+
+def loc_of(t: Any) -> str | None:
+    loc = getattr(t, "loc", None)
+    return f"{loc.file}:{loc.line}" if loc else None
