@@ -100,83 +100,52 @@ def reason(
         proc_msg(step)
     if step.waiting and (step.events or step.added or step.removed):
         wake(step)
-    steps = _deliberate(step, selection) if step.events else [step]
-    if len(steps) == 1:
-        s = steps[0]
-        if s.feedback:
-            cleared = proc_act(s)
-            if cleared is not None:
-                requeue(s, cleared)
-        out = sel_int(s, selection) if s.running else steps
-    else:
-        out = []
-        for s in steps:
-            if s.feedback:
-                cleared = proc_act(s)
-                if cleared is not None:
-                    requeue(s, cleared)
-            out.extend(sel_int(s, selection))
-    for s in out:
-        exec_int(s)
-    return out
+    steps = deliberate(step, selection) if step.events else [step]
+    return act(steps, selection)
 
 
-def _deliberate(step: Step, selection: Selection) -> list[Step]:
-    """SelEv → RelPl → ApplPl → SelAppl → AddIM, selecting again after an external event
-    nobody handles is discarded (Jason goes back to SelEv within the same cycle)."""
-    s = step
-    while True:  # the usual case: one choice at each point
-        s.event = None
-        events = sel_ev(s, selection)
-        if len(events) != 1:
-            return _deliberate_all(events, selection)
-        s = events[0]
-        if s.event is None:
-            return [s]
-        candidates = rel_pl(s)
-        if not candidates:
-            if no_applicable_plan(s, relevant=False):
-                continue
-            return [s]
-        chosen = sel_appl(s, selection, appl_pl(s, candidates, selection.wanted))
-        if len(chosen) == 1:
-            add_im(s)
-            return [s]
-        if not chosen:
-            if no_applicable_plan(s, relevant=True):
-                continue
-            return [s]
-        for c in chosen:
-            add_im(c)
-        return chosen
-
-
-def _deliberate_all(first: list[Step], selection: Selection) -> list[Step]:
-    """Deliberation when the selection offers several choices (the checker's)."""
+def deliberate(step: Step, selection: Selection) -> list[Step]:
+    """SelEv → RelPl → ApplPl → SelAppl → AddIM, for each choice the selection offers (one,
+    with a deterministic selection); after an external event nobody handles is discarded,
+    the event is selected again (Jason goes back to SelEv within the same cycle)."""
+    step.event = None
     out: list[Step] = []
-    todo = list(first)
+    todo = sel_ev(step, selection)
     while todo:
         s = todo.pop()
         if s.event is None:
             out.append(s)
             continue
         candidates = rel_pl(s)
-        if not candidates:
-            if no_applicable_plan(s, relevant=False):
-                s.event = None
-                todo.extend(sel_ev(s, selection))
-            else:
-                out.append(s)
-            continue
-        chosen = sel_appl(s, selection, appl_pl(s, candidates, selection.wanted))
+        chosen = (
+            sel_appl(s, selection, appl_pl(s, candidates, selection.wanted)) if candidates else []
+        )
         if not chosen:
-            if no_applicable_plan(s, relevant=True):
+            if no_applicable_plan(s, relevant=bool(candidates)):
                 s.event = None
                 todo.extend(sel_ev(s, selection))
             else:
                 out.append(s)
             continue
-        for s2 in chosen:
-            add_im(s2)
-            out.append(s2)
+        for c in chosen:
+            add_im(c)
+            out.append(c)
+    return out
+
+
+def act(steps: list[Step], selection: Selection) -> list[Step]:
+    """ProcAct → SelInt → ExecInt (and ClrInt) on each deliberated step: an action result
+    first, then the intention the selection chooses runs one formula."""
+    out: list[Step] = []
+    for s in steps:
+        if s.feedback:
+            cleared = proc_act(s)
+            if cleared is not None:
+                requeue(s, cleared)
+        if s.running:
+            out.extend(sel_int(s, selection))
+        else:
+            out.append(s)
+    for s in out:
+        exec_int(s)
     return out
