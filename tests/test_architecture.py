@@ -258,3 +258,20 @@ def test_imports_for_annotations_only_are_marked() -> None:
     )
     got = {(i.target, i.typing_only) for i in _imports_of("agentbox.semantics.logic", text)}
     assert got == {("agentbox.semantics.terms", False), ("agentbox.semantics.step", True)}
+
+
+def test_the_semantics_imports_at_module_level_only() -> None:
+    """An import inside a function hides a dependency (and, usually, a circle): the semantics
+    has none, so its layering is all in the graph above."""
+    local = []
+    for source, path in modules().items():
+        if not _in_kernel(source):
+            continue
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef):
+                local += [
+                    f"  {source}:{sub.lineno}"
+                    for sub in ast.walk(node)
+                    if isinstance(sub, ast.Import | ast.ImportFrom)
+                ]
+    assert not local, "imports inside functions:\n" + "\n".join(local)
