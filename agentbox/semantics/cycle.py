@@ -17,12 +17,12 @@ from collections.abc import Iterable, Sequence
 
 from agentbox.lang.ast import Struct
 from agentbox.semantics.kernel import requeue
+from agentbox.semantics.perception import perceive
 from agentbox.semantics.rules import (
     add_im,
     appl_pl,
     exec_int,
     no_applicable_plan,
-    perceive,
     proc_act,
     proc_msg,
     rel_pl,

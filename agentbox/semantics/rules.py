@@ -18,7 +18,7 @@ event, plan, intention) are a selection strategy's (:mod:`agentbox.semantics.sel
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 from agentbox.lang.ast import (
@@ -37,8 +37,8 @@ from agentbox.lang.ast import (
     Var,
     While,
 )
-from agentbox.lang.order import order_key, sorted_annots
-from agentbox.semantics.beliefs import SOURCE_PERCEPT, SOURCE_SELF, BeliefBase, has_source
+from agentbox.lang.order import sorted_annots
+from agentbox.semantics.beliefs import SOURCE_SELF, has_source
 from agentbox.semantics.calls import Call
 from agentbox.semantics.control import ForEach, Loop, exec_for, exec_if, exec_while
 from agentbox.semantics.errors import IA_FAILED, ReasoningError
@@ -56,7 +56,6 @@ from agentbox.semantics.step import (
     APPL2,
     DISCARD,
     EXEC_INT,
-    PERCEIVE,
     PROC_ACT,
     PROC_MSG,
     REL2,
@@ -90,7 +89,6 @@ __all__ = [
     "exec_int",
     "int_act",
     "no_applicable_plan",
-    "perceive",
     "proc_act",
     "proc_msg",
     "rel_pl",
@@ -99,72 +97,6 @@ __all__ = [
     "sel_int",
     "tst_gl",
 ]
-
-
-def perceive(step: Step, percepts: Iterable[Struct]) -> None:
-    """BUF (belief update function): percepts no longer perceived lose their
-    ``source(percept)``, new percepts are added with ``source(percept)``; each change is an
-    event (``-p[source(percept)]``, ``+p[source(percept)]``) when some plan could handle it.
-    (Jason 3 queues the others too and discards them when it selects them, as Jason 2 did not;
-    nothing differs but the queue's contents between cycles.)
-
-    Jason visits the old percepts in hash order; agentbox takes them in the standard order of
-    terms and the new ones in the order the environment gives, so runs are reproducible.
-    """
-    bb = step.beliefs
-    if bb.sensed is percepts:  # the same percepts as last time (an environment that caches them)
-        return
-    if isinstance(percepts, tuple):
-        # the update is a function of the base and the percepts: a base remembers the updates
-        # it has had (the checker perceives the same percepts from the same beliefs often)
-        known = bb.perceived.get(percepts) if bb.perceived is not None else None
-        if known is None:
-            known = _updated(bb, percepts)
-            if bb.perceived is None:
-                bb.perceived = {}
-            bb.perceived[percepts] = known
-            known[0].sensed = percepts
-    else:
-        known = _updated(bb, percepts)
-    after, removed, added = known
-    if after is bb:
-        return
-    for r in removed:
-        step.removed += (r,)
-        if step.plans.has_candidate(TriggerOp.DEL, TriggerType.BELIEF, r):
-            step.events += (Event(Trigger(TriggerOp.DEL, TriggerType.BELIEF, r)),)
-    for a in added:
-        step.added += (a,)
-        if step.plans.has_candidate(TriggerOp.ADD, TriggerType.BELIEF, a):
-            step.events += (Event(Trigger(TriggerOp.ADD, TriggerType.BELIEF, a)),)
-    step.set_beliefs(after)
-    step.fired |= PERCEIVE
-
-
-def _updated(
-    bb: BeliefBase, percepts: Iterable[Struct]
-) -> tuple[BeliefBase, list[Struct], list[Struct]]:
-    """The base after perceiving ``percepts``, and the literals it removed and added."""
-    wanted: dict[tuple[Any, ...], Struct] = {}
-    for p in percepts:
-        wanted.setdefault((p.functor, p.args, p.negated, p.ns), p)
-    vanished = [
-        old
-        for old in bb.percepts()
-        if wanted.pop((old.functor, old.args, old.negated, old.ns), None) is None
-    ]
-    if len(vanished) > 1:
-        vanished.sort(key=order_key)
-    gone = [old.with_annots((SOURCE_PERCEPT,)) for old in vanished]
-    new = [
-        p
-        if SOURCE_PERCEPT in p.annots
-        else p.with_annots(sorted_annots((*p.annots, SOURCE_PERCEPT)))
-        for p in wanted.values()
-    ]
-    if not gone and not new:
-        return bb, [], []
-    return bb.perceive(gone, new)
 
 
 def proc_msg(step: Step) -> None:
