@@ -61,15 +61,19 @@ def load_agent(
     name: str | None = None,
     *,
     selection: Selection | str | None = None,
+    max_depth: int | None = None,
 ) -> Agent:
     """An agent ready to run, programmed by ``source`` (a parsed program, program text or a
     file), named ``name`` (default: after the file, else ``agent``); ``selection``: a
     :class:`Selection` or a registered name (``jason``, ``priority``...), default the
-    program's."""
+    program's; ``max_depth``: how many rule calls one query may nest (default 1,000,000)."""
     program = source if isinstance(source, Program) else parse(source)
     if name is None:
         name = source.stem if isinstance(source, Path) else None
-    state = initial_state(program, name)
+    if max_depth is None:
+        state = initial_state(program, name)
+    else:
+        state = initial_state(program, name, max_depth=max_depth)
     return Agent(state, _selection(selection))
 
 

@@ -74,7 +74,7 @@ def parse(file: str, as_json: bool, include_path: tuple[str, ...]) -> None:
 @click.option(
     "--max-cycles",
     type=click.IntRange(min=0),
-    help="Stop after this many rounds (one cycle per agent).",
+    help="Stop after this many rounds (one cycle per agent that has something to do).",
 )
 @click.option("--seed", type=int, help="Seed for the environment's random choices.")
 @click.option(
@@ -95,6 +95,11 @@ def parse(file: str, as_json: bool, include_path: tuple[str, ...]) -> None:
     "-v",
     is_flag=True,
     help="Print, per cycle, the event, plan, intention and actions (on stderr).",
+)
+@click.option(
+    "--stats",
+    is_flag=True,
+    help="At the end, print the rounds and reasoning cycles run (on stderr), as -v does.",
 )
 @click.option(
     "--trace",
@@ -129,6 +134,7 @@ def run(
     realtime: bool,
     log_actions: bool,
     verbose: bool,
+    stats: bool,
     trace_file: str | None,
     asynchronous: bool,
     no_grid: bool,
@@ -155,6 +161,7 @@ def run(
         asynchronous=asynchronous,
         grid=not no_grid,
         include_path=list(include_path),
+        stats=stats,
     )
     sys.exit(code)
 

@@ -158,6 +158,18 @@ class Agent:
         return can_sleep(self._step)
 
     @property
+    def asleep(self) -> bool:
+        """Nothing can happen in the agent until something arrives — a message, an action's
+        result, a change of its percepts — or a ``.wait`` deadline comes (see ``deadlines``), so
+        a runner need not give it a cycle meanwhile (Jason's agents sleep likewise: canSleep in
+        TransitionSystem.java). No events, running intentions, pending actions, messages or
+        feedback, and no intention waiting for a condition (tested at every cycle)."""
+        s = self._step
+        if s.events or s.running or s.pending or s.mailbox or s.feedback:
+            return False
+        return all(w.reason != "condition" for w in s.waiting)
+
+    @property
     def acting(self) -> bool:
         """Actions were issued whose results have not come back."""
         return bool(self._step.pending)

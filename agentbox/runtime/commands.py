@@ -57,6 +57,7 @@ def run_command(
     asynchronous: bool = False,
     grid: bool = True,
     include_path: list[str] | None = None,
+    stats: bool = False,
     out: TextIO | None = None,
     err: TextIO | None = None,
 ) -> int:
@@ -107,8 +108,12 @@ def run_command(
     result = runner.run()
     for m in result.messages:
         err.write(f"agentbox: {m}\n")
-    if verbose:
-        err.write(f"agentbox: run ended ({result.reason}) after {result.rounds} rounds\n")
+    if verbose or stats:
+        cycles = sum(a.cycles for a in project.agents)
+        err.write(
+            f"agentbox: run ended ({result.reason}) after {result.rounds} rounds, "
+            f"{cycles} reasoning cycles\n"
+        )
     if trace is not None and trace_file:
         write_trace(
             trace_file,

@@ -12,7 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from agentbox.lang.ast import ListTerm, Struct
+from agentbox.lang.ast import ListTerm, Program, Struct
 from agentbox.lang.parser import parse_file, parse_term
 from agentbox.runtime.agent import Agent
 from agentbox.runtime.environment import Environment, EnvironmentError, load_environment
@@ -44,8 +44,17 @@ def _agent(
     include: list[str],
     beliefs: str | None = None,
     goals: str | None = None,
+    parsed: dict[tuple[Path, tuple[str, ...]], Program] | None = None,
 ) -> Agent:
-    program = parse_file(path, include)
+    """One agent of the file ``path``; ``parsed`` keeps the programs already parsed (a
+    ``.mas2j`` line ``node n.asl #500`` parses the file once, not 500 times: a program is
+    immutable, and each agent is loaded from it under its own name)."""
+    key = (path, tuple(include))
+    program = parsed.get(key) if parsed is not None else None
+    if program is None:
+        program = parse_file(path, include)
+        if parsed is not None:
+            parsed[key] = program
     extra_beliefs = _literals(beliefs, path) if beliefs else []
     extra_goals = _literals(goals, path) if goals else []
     return Agent(
@@ -120,6 +129,7 @@ def _from_mas2j(
     except PythonFileError as e:
         raise ProjectError(f"{path.parent / ACTIONS_FILE}: {e}") from None
     agents: list[Agent] = []
+    parsed: dict[tuple[Path, tuple[str, ...]], Program] = {}
     for decl in mas.agents:
         if decl.java_classes:
             kinds = ", ".join(f"{k} {v}" for k, v in decl.java_classes)
@@ -133,7 +143,13 @@ def _from_mas2j(
         for name in decl.names():
             agents.append(
                 _agent(
-                    source, name, selection, search, decl.option("beliefs"), decl.option("goals")
+                    source,
+                    name,
+                    selection,
+                    search,
+                    decl.option("beliefs"),
+                    decl.option("goals"),
+                    parsed,
                 )
             )
     if env_spec is None and mas.environment is not None:

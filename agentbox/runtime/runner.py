@@ -8,6 +8,17 @@ round reads it in that round (Jason's local architecture). The run ends when
 every agent is idle and the environment has nothing more to happen, when an agent runs
 ``.stopMAS``, or after ``max_cycles`` rounds.
 
+Sleeping agents cost nothing: an agent with nothing to do (``Agent.asleep``: no events,
+running intentions, pending actions, messages or results, no intention waiting for a
+condition) is not given a cycle until something arrives — a message (it runs in the round it
+is delivered when its turn is still to come, as before), an action's result, a ``.wait``
+deadline that has come, or, with an environment that has percepts, percepts that would change
+its beliefs (the environment is still asked for every agent's percepts each round; the agent
+runs when BUF would add or remove a belief). Such a cycle would change nothing, so the output
+is the same and the agents that run keep their round-robin order; with many agents, the cost
+of a round grows with the agents that have something to do, not with their number (as
+Jason's agents sleep and are woken: TransitionSystem.canSleep, CentralisedAgArch).
+
 Time: the runner keeps one clock for all the agents (in milliseconds). It is logical by
 default: each round takes 1 ms, and when nothing is left to do in the whole system but
 intentions waiting for a deadline (``.wait``, a question's timeout), it jumps to the earliest
@@ -26,6 +37,7 @@ Both run the same reasoning cycle as the checker.
 
 from __future__ import annotations
 
+import heapq
 import sys
 import threading
 import time
@@ -40,6 +52,7 @@ from agentbox.runtime.agent import Agent
 from agentbox.runtime.directory import Directory
 from agentbox.runtime.environment import Environment, EnvironmentError, NoEnvironment
 from agentbox.runtime.trace import step_record
+from agentbox.semantics.perception import perceives_change
 from agentbox.semantics.state import Message
 from agentbox.semantics.step import Step, Transition
 
@@ -112,6 +125,11 @@ class Runner:
         # the system's clock (ms): the time of the current round
         self.clock = max((a.clock for a in self.agents), default=0)
         self._tick = min((a.config.tick for a in self.agents), default=1)
+        # synchronous runs: which agents have something to do (indices in self.agents)
+        self._index = {a.name: i for i, a in enumerate(self.agents)}
+        self._next: set[int] | None = None  # to visit next round (None: every agent)
+        self._todo: list[int] = []  # this round's visits still to come (a heap)
+        self._current: int | None = None  # the agent whose cycle is running
 
     # ---- environment calls (user code: every exception is reported, not raised) -------------
 
@@ -234,17 +252,33 @@ class Runner:
                     self.inbox[a.name].append(
                         Message(m.sender, a.name, m.ilf, m.content, m.msg_id, m.in_reply_to)
                     )
+                    self._wake(a.name)
             return
         if m.receiver not in self.by_name:  # .send checks first; an agent may not know them
             self.err.write(f"[{sender.name}] .send: there is no agent called {m.receiver}\n")
             return
         self.inbox[m.receiver].append(m)
+        self._wake(m.receiver)
+
+    def _wake(self, name: str) -> None:
+        """Something arrived for ``name``: it runs this round if its turn is still to come,
+        else next round."""
+        later = self._next
+        if later is None:
+            return
+        j = self._index[name]
+        current = self._current
+        if current is not None and j > current:
+            heapq.heappush(self._todo, j)
+        else:
+            later.add(j)
 
     def _post(self) -> None:
         """The end of a round: the directory's news reach their subscribers' mailboxes."""
         if self._outbox:
             for name, messages in self._outbox.items():
                 self.inbox[name].extend(messages)
+                self._wake(name)
             self._outbox.clear()
 
     # ---- time ----------------------------------------------------------------------------
@@ -254,6 +288,9 @@ class Runner:
         intentions, messages or action results anywhere."""
         if self.inbox or self._outbox or any(self.feedback.values()):
             return False
+        if self._next is not None:  # the others are asleep
+            agents = self.agents
+            return all(agents[i].can_sleep for i in self._next)
         return all(a.can_sleep for a in self.agents)
 
     def _next_deadline(self) -> int | None:
@@ -309,6 +346,9 @@ class Runner:
         perceivable = getattr(env, "perceivable", True)
         limit = self.options.max_cycles
         agents = self.agents
+        everyone = list(range(len(agents)))
+        self._next = set(everyone)  # at first, every agent runs
+        alarms: list[tuple[int, int]] = []  # (deadline, index) of agents asleep until then
         rounds = 0
         while True:
             if limit is not None and rounds >= limit:
@@ -316,17 +356,29 @@ class Runner:
             if update is not None:
                 self._env("update", update)
             self._advance_clock(perceivable)
+            clock = self.clock
+            while alarms and alarms[0][0] <= clock:
+                self._next.add(heapq.heappop(alarms)[1])
+            # with percepts, every agent perceives (and runs if they change its beliefs)
+            todo = self._todo = list(everyone) if perceivable else sorted(self._next)
+            self._next = set()
             stop = False
             busy = False
-            for agent in agents:
-                if (
-                    not perceivable
-                    and agent.idle
-                    and agent.name not in self.inbox
-                    and agent.name not in self.feedback
-                ):
+            last = -1
+            while todo:
+                i = heapq.heappop(todo)
+                if i == last:  # woken twice
                     continue
-                step = self._cycle(agent, self._percepts(agent) if perceivable else None)
+                last = i
+                agent = agents[i]
+                percepts = self._percepts(agent) if perceivable else None
+                if not self._due(agent, percepts):
+                    if not perceivable:
+                        self._sleep(i, alarms)
+                    continue
+                self._current = i
+                step = self._cycle(agent, percepts)
+                self._current = None
                 if step.actions:
                     fb = self.feedback[agent.name]
                     for a in step.actions:
@@ -340,6 +392,10 @@ class Runner:
                         )
                 stop = stop or step.stopped
                 busy = busy or bool(step.events or step.running or step.mailbox)
+                if not agent.asleep or agent.name in self.feedback or agent.name in self.inbox:
+                    self._next.add(i)
+                elif not perceivable:
+                    self._sleep(i, alarms)
             self._post()
             rounds += 1
             if stop:
@@ -358,6 +414,26 @@ class Runner:
                         "every agent is waiting (.wait, .suspend or an answer) and nothing else can happen"
                     ],
                 )
+
+    def _due(self, agent: Agent, percepts: list[Struct] | None) -> bool:
+        """Whether the agent is given a cycle this round: it is awake, or something arrived
+        (a message, an action's result, the deadline of a ``.wait``, percepts that change its
+        beliefs)."""
+        name = agent.name
+        if name in self.inbox or name in self.feedback or not agent.asleep:
+            return True
+        clock = self.clock
+        for d in agent.deadlines():
+            if d <= clock:
+                return True
+        return percepts is not None and perceives_change(agent.belief_base, percepts)
+
+    def _sleep(self, i: int, alarms: list[tuple[int, int]]) -> None:
+        """Agent ``i`` is asleep: it is visited again when a message comes or at its earliest
+        ``.wait`` deadline."""
+        deadlines = self.agents[i].deadlines()
+        if deadlines:
+            heapq.heappush(alarms, (min(deadlines), i))
 
     # ---- asynchronous ----------------------------------------------------------------------
 

@@ -50,7 +50,7 @@ def _pkey(lit: Struct) -> PredicateKey:
 class _Entry:
     """The beliefs and rules of one predicate: key -> (sequence number, item)."""
 
-    __slots__ = ("_hash", "_order", "_positions", "by_first", "items", "loose")
+    __slots__ = ("_hash", "_loose_order", "_order", "_positions", "by_first", "items", "loose")
 
     def __init__(
         self,
@@ -63,6 +63,7 @@ class _Entry:
         self.by_first = by_first
         self.loose = loose
         self._order: tuple[Struct | Rule, ...] | None = None
+        self._loose_order: tuple[Struct | Rule, ...] | None = None
         self._hash: int | None = None
         # argument position -> (ground argument -> candidates in order, candidates for any other)
         self._positions: (
@@ -74,6 +75,14 @@ class _Entry:
         o = self._order
         if o is None:
             o = self._order = tuple(item for _, item in sorted(self.items.values(), key=_seq))
+        return o
+
+    def loose_order(self) -> tuple[Struct | Rule, ...]:
+        """The rules and facts not indexed by a ground first argument, in order."""
+        o = self._loose_order
+        if o is None:
+            found = [self.items[k] for k in self.loose]
+            o = self._loose_order = tuple(item for _, item in sorted(found, key=_seq))
         return o
 
     def at_position(
@@ -272,7 +281,9 @@ class BeliefBase:
                 return iter((e.items[keys[0]][1],))  # type: ignore[index]
             items = [e.items[k] for k in keys]  # type: ignore[union-attr]
         else:
-            items = [e.items[k] for k in keys]  # type: ignore[union-attr]
+            if not keys:  # only rules (a recursive call, say) and facts of any first argument
+                return iter(e.loose_order())
+            items = [e.items[k] for k in keys]
             items.extend(e.items[k] for k in e.loose)
         items.sort(key=_seq)
         return (item for _, item in items)

@@ -43,12 +43,13 @@ class ReasoningError(Exception):
 
 
 class RecursionLimit(ReasoningError):
-    """A query went deeper than the limit through rules (runaway recursion)."""
+    """A query went deeper than the limit through rules (runaway recursion): ``rule`` is the
+    predicate indicator of the rule it was entering (``p/1``)."""
 
     def __init__(self, rule: str, depth: int) -> None:
         super().__init__(
             "recursion_limit",
-            f"query went deeper than {depth} rule calls (last rule: {rule}); "
-            "is a rule recursing without end?",
+            f"a query went deeper than {depth} nested rule calls, calling {rule}: "
+            "is the rule recursing without end? (the limit is AgentConfig.max_depth)",
         )
         self.rule = rule

@@ -61,7 +61,7 @@ def clr_int(step: Step, i: Intention) -> Intention | None:
     if not cleared:
         return i
     # an intention that was atomic keeps the atomic slot until SelInt next takes it (Jason)
-    return Intention(i.iid, tuple(ims), i.atomic)
+    return Intention(i.iid, tuple(ims), i.atomic, atomic=i.atomic)  # popping adds no atomic plan
 
 
 def unwind_failure(ims: list[IM], fail: Trigger, q: Query) -> None:
@@ -116,12 +116,21 @@ def join_values(caller: IM, callee: IM | None, q: Query) -> Subst:
     return s if changed else caller.subst
 
 
-def call_names(caller: IM, q: Query) -> list[str]:
-    """The caller's variables that its current goal left unbound: ``#1``, ``#2``... in the event."""
-    if caller.body is None:
-        return []
-    f = caller.body.formula
-    if not isinstance(f, Deed):
-        return []
-    lit = resolve(f.term, caller.subst, q)
-    return free_vars(lit)
+_NONE: tuple[str, ...] = ()
+
+
+def call_names(caller: IM, q: Query) -> tuple[str, ...]:
+    """The caller's variables that its current goal left unbound: ``#1``, ``#2``... in the event.
+
+    Computed once per intended means (AchvGl records them as it posts the goal), since the
+    goal and the substitution of an intended means never change."""
+    names = caller.calls
+    if names is not None:
+        return names
+    names = _NONE
+    if caller.body is not None:
+        f = caller.body.formula
+        if isinstance(f, Deed):
+            names = tuple(free_vars(resolve(f.term, caller.subst, q)))
+    caller.calls = names
+    return names

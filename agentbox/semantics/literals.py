@@ -17,12 +17,40 @@ from agentbox.semantics.errors import ReasoningError
 from agentbox.semantics.logic import Query
 from agentbox.semantics.terms import FRESH, Subst, free_vars, substitute
 
-__all__ = ["event_literal", "fresh_names", "loc_of", "show", "trigger_text"]
+__all__ = [
+    "event_literal",
+    "fresh_names",
+    "fresh_var",
+    "goal_literal",
+    "is_canonical",
+    "loc_of",
+    "show",
+    "trigger_text",
+]
 
 
-def fresh_names(names: list[str]) -> dict[str, Term]:
+def fresh_names(names: list[str] | tuple[str, ...]) -> dict[str, Term]:
     """The canonical renaming of an event's free variables: ``#1``, ``#2``... in order."""
-    return {n: Var(f"{FRESH}{i}") for i, n in enumerate(names, 1)}
+    return {n: fresh_var(i) for i, n in enumerate(names, 1)}
+
+
+_FRESH_VARS: list[Var] = [Var(f"{FRESH}{i}") for i in range(65)]
+
+
+def fresh_var(i: int) -> Var:
+    """The fresh variable ``#i`` (shared: terms are immutable)."""
+    if i < len(_FRESH_VARS):
+        return _FRESH_VARS[i]
+    return Var(f"{FRESH}{i}")
+
+
+_CANONICAL: tuple[str, ...] = tuple(f"{FRESH}{i}" for i in range(1, 65))
+
+
+def is_canonical(names: tuple[str, ...]) -> bool:
+    """The names are already ``#1``, ``#2``... in order: renaming them changes nothing (a
+    tail call passing its caller's unbound variable on, ``!fact(N-1, F*N, R)``)."""
+    return names == _CANONICAL[: len(names)]
 
 
 _SELF_ONLY = (SOURCE_SELF,)
@@ -45,6 +73,15 @@ def event_literal(term: Term, s: Subst, q: Query) -> Struct:
     """The literal of a goal or belief event posted by a body formula: instantiated, its free
     variables renamed ``#1``... so that they cannot clash with the plan that handles it, and
     annotated ``source(self)`` unless it names a source."""
+    return goal_literal(term, s, q)[0]
+
+
+_NO_NAMES: tuple[str, ...] = ()
+
+
+def goal_literal(term: Term, s: Subst, q: Query) -> tuple[Struct, tuple[str, ...]]:
+    """:func:`event_literal`, with the free variables of the instantiated term, in order
+    (the names the event renamed ``#1``...: see ``kernel.call_names``)."""
     entry = _BUILDERS.get(id(term))
     lit = (entry[1] if entry is not None and entry[0] is term else _builder(term))(s, q)
     if type(lit) is not Struct:
@@ -52,11 +89,19 @@ def event_literal(term: Term, s: Subst, q: Query) -> Struct:
             "body_var_without_value" if type(lit) is Var else "body_var_not_literal",
             f"{show(lit)} is not a literal",
         )
-    if not lit.ground:
-        names = free_vars(lit)
-        if names:
+    if lit.ground:
+        names = _NO_NAMES
+    else:
+        names = tuple(free_vars(lit))
+        if names != _CANONICAL[: len(names)]:
             lit = substitute(lit, fresh_names(names))
-    st: Struct = lit
+    if lit.annots is _SELF_ONLY:  # attached by the builder
+        return lit, names
+    return _with_source(lit), names
+
+
+def _with_source(lit: Term) -> Struct:
+    st: Struct = lit  # type: ignore[assignment]
     annots = st.annots
     if annots is _SELF_ONLY:  # attached by the builder
         return st

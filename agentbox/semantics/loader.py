@@ -28,7 +28,7 @@ from agentbox.lang.ast import (
 from agentbox.semantics import registry
 from agentbox.semantics.beliefs import BeliefBase
 from agentbox.semantics.errors import ReasoningError
-from agentbox.semantics.logic import Query, solve_first
+from agentbox.semantics.logic import DEFAULT_MAX_DEPTH, Query, solve_first
 from agentbox.semantics.program import (
     AgentConfig,
     LoadError,
@@ -67,8 +67,10 @@ def load_agent(
     extra_beliefs: Iterable[Struct] = (),
     extra_goals: Iterable[Struct] = (),
     tick: int = 1,
+    max_depth: int = DEFAULT_MAX_DEPTH,
 ) -> AgentState:
-    """The initial state of an agent running ``program``."""
+    """The initial state of an agent running ``program`` (``max_depth``: how many rule calls
+    one query may nest, see :class:`~agentbox.semantics.program.AgentConfig`)."""
     agent_name = name or (
         Path(program.source).stem if not program.source.startswith("<") else "agent"
     )
@@ -98,6 +100,7 @@ def load_agent(
         dict(registry.QUERY_ACTIONS),
         functions,
         program.source,
+        max_depth=max_depth,
         tick=tick,
         warnings=tuple(warnings),
     )

@@ -8,14 +8,17 @@ unifies and ``=..`` converts between a literal and ``[functor, [args], [annotati
 Internal actions usable in contexts and rules (``.member``, ``.length``...) answer through the
 registry the query carries.
 
-Rules and non-ground facts are renamed apart at each use. A query that goes deeper than
-``Query.max_depth`` rule calls stops with a :class:`RecursionLimit` error naming the rule.
+Rules and non-ground facts are renamed apart at each use. Past the first few nested rule
+calls, rule bodies are proved by a loop with explicit stacks (see ``_run``), not by Python
+recursion, so rules may recurse as deep as memory allows; a query that nests more than ``Query.max_depth`` rule calls stops with a
+:class:`RecursionLimit` error naming the rule (``p/1``), which fails the plan that asked.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterator
 from itertools import combinations
+from operator import length_hint
 from typing import TYPE_CHECKING, Any
 
 from agentbox.lang.ast import (
@@ -43,15 +46,25 @@ from agentbox.lang.printer import format_term
 from agentbox.lang.tails import split_tail
 from agentbox.semantics.calls import query_call
 from agentbox.semantics.errors import ReasoningError, RecursionLimit
-from agentbox.semantics.registry import takes_unground
+from agentbox.semantics.registry import EAGER_ANSWERS, takes_unground
 from agentbox.semantics.terms import Subst, deref, free_vars, resolve, substitute, unify
 
 if TYPE_CHECKING:
     from agentbox.semantics.beliefs import BeliefBase
 
-__all__ = ["DEFAULT_MAX_DEPTH", "Query", "QueryFunction", "matches", "solve", "solve_first"]
+__all__ = [
+    "DEFAULT_MAX_DEPTH",
+    "Query",
+    "QueryFunction",
+    "indicator",
+    "matches",
+    "solve",
+    "solve_first",
+]
 
-DEFAULT_MAX_DEPTH = 400
+# rule calls nested in one query (a tail call counts too): a rule may recurse a million times
+# (Jason's stack overflows before), and a runaway rule fails within seconds
+DEFAULT_MAX_DEPTH = 1_000_000
 
 # An internal action used in a query: (arguments as written, substitution, query) -> answers.
 QueryFunction = Callable[[tuple[Term, ...], Subst, "Query"], Iterator[Subst]]
@@ -111,15 +124,55 @@ class Query:
         return {name: Var(f"#r{n}_{name}") for name in names}
 
 
-_RULE_VARS: dict[Rule, list[str]] = {}
+# id(rule) -> (rule, its variables, plain): by identity, as a rule's hash is not cached
+_RULE_VARS: dict[int, tuple[Rule, list[str], bool]] = {}
 
 
-def _rule_vars(rule: Rule) -> list[str]:
-    names = _RULE_VARS.get(rule)
-    if names is None:
+def _rule_vars(rule: Rule) -> tuple[list[str], bool]:
+    """The names of a rule's variables, and whether each occurrence is a plain variable (no
+    annotations, ``~`` or namespace) outside plan code, so that the rule may be used without
+    renaming (see :func:`_enter`)."""
+    info = _RULE_VARS.get(id(rule))
+    if info is None or info[0] is not rule:
+        if len(_RULE_VARS) > 100_000:  # rules added and dropped at run time
+            _RULE_VARS.clear()
         names = free_vars(rule.body, None, free_vars(rule.head))
-        _RULE_VARS[rule] = names
-    return names
+        info = _RULE_VARS[id(rule)] = (
+            rule,
+            names,
+            _plain_vars(rule.head) and _plain_vars(rule.body),
+        )
+    return info[1], info[2]
+
+
+def _plain_vars(t: Term) -> bool:
+    """Whether every variable of ``t`` is plain (and ``t`` holds no plan code)."""
+    stack = [t]
+    while stack:
+        x = stack.pop()
+        if x.ground:
+            continue
+        tx = type(x)
+        if tx is Var:
+            if x.annots or x.negated or x.ns is not None:  # type: ignore[attr-defined]
+                return False
+        elif tx is Struct:
+            stack.extend(x.args)  # type: ignore[attr-defined]
+            stack.extend(x.annots)  # type: ignore[attr-defined]
+            if x.ns is not None:  # type: ignore[attr-defined]
+                stack.append(x.ns)  # type: ignore[attr-defined]
+        elif tx is ListTerm:
+            stack.extend(x.items)  # type: ignore[attr-defined]
+            if x.tail is not None:  # type: ignore[attr-defined]
+                stack.append(x.tail)  # type: ignore[attr-defined]
+        elif tx is BinOp or tx is RelExpr or tx is And or tx is Or:
+            stack.append(x.left)  # type: ignore[attr-defined]
+            stack.append(x.right)  # type: ignore[attr-defined]
+        elif tx is UnaryMinus or tx is Not:
+            stack.append(x.operand)  # type: ignore[attr-defined]
+        else:
+            return False
+    return True
 
 
 def solve_first(formula: Term, s: Subst, q: Query) -> Subst | None:
@@ -202,28 +255,34 @@ def _body_action(lit: Struct, s: Subst, q: Query) -> Iterator[Subst]:
 _INDEX_OTHER_ARGUMENTS = 8
 
 
-def _beliefs(lit: Struct, s: Subst, q: Query) -> Iterator[Subst]:
-    first: Term | None = None
-    candidates: Iterable[Struct | Rule] | None = None
+def _candidates(lit: Struct, s: Subst, q: Query) -> Iterator[Struct | Rule]:
+    """The beliefs and rules that may answer ``lit``, in the base's order, found by the first
+    argument when it is known (else by another, for a large predicate)."""
     args = lit.args
     if args:
         a0 = args[0]
         if not a0.inert:
             a0 = resolve(a0, s, q)
         if a0.ground:
-            first = a0
-        elif len(args) > 1 and q.beliefs.size(lit) >= _INDEX_OTHER_ARGUMENTS:
+            return q.beliefs.candidates(lit, a0)
+        if len(args) > 1 and q.beliefs.size(lit) >= _INDEX_OTHER_ARGUMENTS:
             for pos in range(1, len(args)):
                 a = args[pos]
                 if not a.inert:
                     a = resolve(a, s, q)
                 if a.ground and not (type(a) is Struct and a.annots):  # annotations unify by subset
-                    candidates = q.beliefs.candidates_at(lit, pos, a)
-                    break
-    annots_open = bool(lit.annots) and not all(a.ground for a in lit.annots)
-    if candidates is None:
-        candidates = q.beliefs.candidates(lit, first)
-    for item in candidates:
+                    return iter(q.beliefs.candidates_at(lit, pos, a))
+    return q.beliefs.candidates(lit, None)
+
+
+def _annots_open(lit: Struct) -> bool:
+    """Whether ``lit``'s annotations can match a belief's in more than one way."""
+    return bool(lit.annots) and not all(a.ground for a in lit.annots)
+
+
+def _beliefs(lit: Struct, s: Subst, q: Query) -> Iterator[Subst]:
+    annots_open = _annots_open(lit)
+    for item in _candidates(lit, s, q):
         if type(item) is Struct:
             fact: Struct = item
             if not fact.ground:
@@ -242,7 +301,7 @@ def matches(lit: Struct, s: Subst, q: Query) -> Iterator[tuple[Subst, Struct | N
     """Each answer to the literal ``lit`` from the beliefs and rules, in the base's order, with
     the belief it matched (None when a rule gave it) — what Jason's ``Content[|Annots]`` query
     of its askOne answer sees (``kqmlPlans.asl``, ``bel_no_source_self``)."""
-    annots_open = bool(lit.annots) and not all(a.ground for a in lit.annots)
+    annots_open = _annots_open(lit)
     for item in q.beliefs.candidates(lit, None):
         if type(item) is Struct:
             fact: Struct = item
@@ -277,14 +336,83 @@ def _with_annots(lit: Struct, fact: Struct, s: Subst, q: Query) -> Iterator[Subs
             yield s1
 
 
+# ---- rules: a machine with explicit stacks ----------------------------------------------------
+#
+# A rule's body is proved by a loop, not by Python recursion, so a proof can be as deep as
+# memory allows (``count_down(1000000)``). Its state: the goals still to prove (a linked list
+# ``(goal, rest)``, None when done), the substitution, the depth (rules entered), and a stack
+# of choice points to backtrack to. As in Jason's ``Literal.logicalConsequence``, a rule's
+# body is proved under a substitution of its own, started by unifying the instantiated call
+# with the renamed head; an ``_Exit`` goal, met when the body is proved, copies the answer for
+# the call's variables back into the caller's substitution. A call that is the last goal of a
+# body (a tail call) replaces the caller's ``_Exit`` instead of adding one, so tail recursion
+# runs in constant space. ``not f`` is a barrier choice point: proving ``f`` cuts back to it
+# and fails; backtracking into it (``f`` has no answer) goes on.
+
+Goals = tuple[Any, Any] | None
+
+
+class _Exit:
+    """The end of a rule's body: ``pairs`` are the call's variables and the terms (under the
+    body's substitution) they stand for; ``subst`` and ``depth`` are the caller's."""
+
+    __slots__ = ("depth", "pairs", "subst")
+
+    def __init__(self, pairs: tuple[tuple[str, Term], ...], subst: Subst, depth: int) -> None:
+        self.pairs = pairs
+        self.subst = subst
+        self.depth = depth
+
+
+class _NotEnd:
+    """The end of the operand of ``not``: it has an answer, so the ``not`` fails (``mark``:
+    the place of the ``not``'s barrier on the choice point stack)."""
+
+    __slots__ = ("mark",)
+
+    def __init__(self, mark: int) -> None:
+        self.mark = mark
+
+
+# choice points: (_ALT, candidates, next candidate, literal, subst, rest, depth, annots_open),
+# (_ANSWERS, iterator of substitutions, rest, depth), (_OR, right, subst, rest, depth),
+# (_NOT, subst, rest, depth)
+_ALT, _ANSWERS, _OR, _NOT = 0, 1, 2, 3
+
+State = tuple[Goals, Subst, int]
+
+
+def indicator(rule: Rule) -> str:
+    """A rule's predicate indicator, as Jason names predicates (``p/1``, ``ns::~q/2``)."""
+    head = rule.head
+    name = f"~{head.functor}" if head.negated else head.functor
+    if head.ns is not None:
+        name = f"{format_term(head.ns)}::{name}"
+    return f"{name}/{len(head.args)}"
+
+
+# rule calls nested this deep are proved by Python generators (the quickest for the shallow
+# rules of most contexts); deeper, by the machine
+_SHALLOW = 24
+
+
 def _rule(lit: Struct, rule: Rule, s: Subst, q: Query) -> Iterator[Subst]:
-    renaming = q.fresh(_rule_vars(rule))
-    head = substitute(rule.head, renaming)
-    s1 = unify(lit, head, s, q)
+    """The answers to ``lit`` by ``rule``, extending ``s``."""
+    if q.depth < _SHALLOW and q.depth < q.max_depth:
+        return _shallow_rule(lit, rule, s, q)
+    state = _enter(lit if lit.inert else resolve(lit, s, q), rule, s, None, q.depth, q)  # type: ignore[arg-type]
+    if state is None:
+        return iter(())
+    return _run(state, q)
+
+
+def _shallow_rule(lit: Struct, rule: Rule, s: Subst, q: Query) -> Iterator[Subst]:
+    """A rule proved by nested generators in the caller's substitution (``q.depth`` counts
+    them, suspended ones included, so the Python stack they take stays small)."""
+    renaming = q.fresh(_rule_vars(rule)[0])
+    s1 = unify(lit, substitute(rule.head, renaming), s, q)
     if s1 is None:
         return
-    if q.depth >= q.max_depth:
-        raise RecursionLimit(f"{format_term(rule.head)} :- ...", q.max_depth)
     body = substitute(rule.body, renaming)
     q.depth += 1
     try:
@@ -293,31 +421,234 @@ def _rule(lit: Struct, rule: Rule, s: Subst, q: Query) -> Iterator[Subst]:
         q.depth -= 1
 
 
+def _enter(call: Struct, rule: Rule, s: Subst, rest: Goals, depth: int, q: Query) -> State | None:
+    """The state proving the body of ``rule`` for ``call`` (the literal under ``s``), with
+    ``rest`` the goals after the call; None when the head does not unify.
+
+    The rule is renamed apart (a copy of its head and body with fresh variables), except for
+    a ground call with nothing to pass back: nothing of the caller's can then meet the rule's
+    variables, and the body's substitution is its own."""
+    names, plain = _rule_vars(rule)
+    ex: _Exit | None = rest[0] if rest is not None and type(rest[0]) is _Exit else None
+    pairs: tuple[tuple[str, Term], ...] = ()
+    if ex is not None and ex.pairs:  # a tail call: the caller's exit serves, under our subst
+        pairs = tuple((v, t if t.inert else resolve(t, s, q)) for v, t in ex.pairs)
+    if call.ground and plain and not pairs:
+        # nothing of the caller's can meet the rule's variables: no renaming needed
+        call_vars: list[str] = []
+        s1 = unify(call, rule.head, {}, q)
+        body = rule.body
+    else:
+        renaming = q.fresh(names)
+        call_vars = free_vars(call)
+        s1 = unify(call, substitute(rule.head, renaming), {}, q)
+        body = substitute(rule.body, renaming)
+    if s1 is None:
+        return None
+    if depth >= q.max_depth:
+        raise RecursionLimit(indicator(rule), q.max_depth)
+    if ex is not None:
+        if pairs:
+            rest = (_Exit(pairs, ex.subst, ex.depth), rest[1])  # type: ignore[index]
+    else:
+        rest = (_Exit(tuple((n, Var(n)) for n in call_vars), s, depth), rest)
+    return (body, rest), s1, depth + 1
+
+
+def _exit(ex: _Exit, s: Subst, q: Query) -> Subst:
+    """The caller's substitution with the call's variables bound to their values under ``s``."""
+    out = ex.subst
+    copied = False
+    for v, t in ex.pairs:
+        value = t if t.inert else resolve(t, s, q)
+        if type(value) is Var and value.name == v and not value.annots:  # still unbound
+            continue
+        if not copied:
+            out = dict(out)
+            copied = True
+        out[v] = value
+    return out
+
+
+def _call(lit: Struct, s: Subst, rest: Goals, depth: int, q: Query, cps: list[Any]) -> State | None:
+    """The state after the first way of proving the literal ``lit`` (None: there is none),
+    the other ways left on ``cps``."""
+    functor = lit.functor
+    if not lit.args and not lit.annots and lit.ns is None and not lit.negated:
+        if functor == "true":
+            return rest, s, depth
+        if functor == "false":
+            return None
+    if "." in functor:
+        qa = q.query_actions.get(functor)
+        saved = q.depth
+        q.depth = depth
+        try:
+            answers = qa(lit.args, s, q) if qa is not None else _body_action(lit, s, q)
+            s1 = next(answers, None)
+        finally:
+            q.depth = saved
+        if s1 is None:
+            return None
+        if type(answers) not in EAGER_ANSWERS or length_hint(answers):
+            cps.append((_ANSWERS, answers, rest, depth))
+        return rest, s1, depth
+    if not lit.inert:
+        lit = resolve(lit, s, q)  # type: ignore[assignment]
+    candidates = _candidates(lit, s, q)
+    first = next(candidates, None)
+    if first is None:
+        return None
+    return _choose(candidates, first, lit, s, rest, depth, _annots_open(lit), q, cps)
+
+
+def _choose(
+    candidates: Iterator[Struct | Rule],
+    c: Struct | Rule | None,
+    lit: Struct,
+    s: Subst,
+    rest: Goals,
+    depth: int,
+    annots_open: bool,
+    q: Query,
+    cps: list[Any],
+) -> State | None:
+    """The state after the first of the candidates (``c``, then ``candidates``) that answers
+    ``lit``; a choice point for the others is left when there are any."""
+    while c is not None:
+        following = next(candidates, None)
+        if type(c) is Struct:
+            fact: Struct = c
+            if not fact.ground:
+                fact = substitute(fact, q.fresh(free_vars(fact)))  # type: ignore[assignment]
+            if annots_open and fact.annots:
+                ways = _with_annots(lit, fact, s, q)
+                s1 = next(ways, None)
+                if s1 is not None:
+                    if following is not None:
+                        cps.append((_ALT, candidates, following, lit, s, rest, depth, annots_open))
+                    cps.append((_ANSWERS, ways, rest, depth))
+                    return rest, s1, depth
+            else:
+                s1 = unify(lit, fact, s, q)
+                if s1 is not None:
+                    if following is not None:
+                        cps.append((_ALT, candidates, following, lit, s, rest, depth, annots_open))
+                    return rest, s1, depth
+        else:
+            state = _enter(lit, c, s, rest, depth, q)  # type: ignore[arg-type]
+            if state is not None:
+                if following is not None:
+                    cps.append((_ALT, candidates, following, lit, s, rest, depth, annots_open))
+                return state
+        c = following
+    return None
+
+
+def _run(state: State, q: Query) -> Iterator[Subst]:
+    """Every answer from ``state``, by proving its goals left to right and backtracking."""
+    goals, s, depth = state
+    cps: list[Any] = []
+    while True:
+        if goals is None:
+            yield s
+            ok = False
+        else:
+            item, rest = goals
+            tt = type(item)
+            ok = True
+            if tt is Struct:
+                nxt = _call(item, s, rest, depth, q, cps)
+                if nxt is None:
+                    ok = False
+                else:
+                    goals, s, depth = nxt
+            elif tt is And:
+                goals = (item.left, (item.right, rest))
+            elif tt is _Exit:
+                s = _exit(item, s, q)
+                depth = item.depth
+                goals = rest
+            elif tt is RelExpr:
+                s1 = _relation(item, s, q)
+                if s1 is None:
+                    ok = False
+                else:
+                    s = s1
+                    goals = rest
+            elif tt is Not:
+                cps.append((_NOT, s, rest, depth))
+                goals = (item.operand, (_NotEnd(len(cps) - 1), None))
+            elif tt is _NotEnd:
+                del cps[item.mark :]
+                ok = False
+            elif tt is Or:
+                cps.append((_OR, item.right, s, rest, depth))
+                goals = (item.left, rest)
+            elif tt is Var:
+                value = deref(item, s)
+                if type(value) is Var:
+                    raise ReasoningError(
+                        "unbound_variable", f"the variable {value.name} has no value to query"
+                    )
+                goals = (value, rest)
+            else:
+                raise ReasoningError(
+                    "invalid_query", f"{format_term(item)} is not a formula that can be queried"
+                )
+        if ok:
+            continue
+        while cps:  # backtrack to the latest choice point with another way
+            cp = cps.pop()
+            kind = cp[0]
+            if kind == _ALT:
+                nxt = _choose(cp[1], cp[2], cp[3], cp[4], cp[5], cp[6], cp[7], q, cps)
+                if nxt is not None:
+                    goals, s, depth = nxt
+                    break
+            elif kind == _ANSWERS:
+                saved = q.depth
+                q.depth = cp[3]
+                try:
+                    s1 = next(cp[1], None)
+                finally:
+                    q.depth = saved
+                if s1 is not None:
+                    cps.append(cp)
+                    goals, s, depth = cp[2], s1, cp[3]
+                    break
+            elif kind == _OR:
+                goals, s, depth = (cp[1], cp[3]), cp[2], cp[4]
+                break
+            else:  # _NOT: its operand has no answer
+                goals, s, depth = cp[2], cp[1], cp[3]
+                break
+        else:
+            return
+
+
 # ---- relational expressions -------------------------------------------------------------------
 
 
 def _relational(r: RelExpr, s: Subst, q: Query) -> Iterator[Subst]:
+    s1 = _relation(r, s, q)
+    return iter(()) if s1 is None else iter((s1,))
+
+
+def _relation(r: RelExpr, s: Subst, q: Query) -> Subst | None:
+    """The one answer of a relational expression, or None."""
     op = r.op
     left = resolve(r.left, s, q)
     right = resolve(r.right, s, q)
     if op is RelOp.UNIFY:
-        s1 = unify(left, right, s, q)
-        if s1 is not None:
-            yield s1
-        return
+        return unify(left, right, s, q)
     if op is RelOp.EQ:
-        if left == right:
-            yield s
-        return
+        return s if left == right else None
     if op is RelOp.NE:
-        if left != right:
-            yield s
-        return
+        return s if left != right else None
     if op is RelOp.UNIV:
-        yield from _univ(left, right, s, q)
-        return
-    if compare(op, left, right):
-        yield s
+        return _univ(left, right, s, q)
+    return s if compare(op, left, right) else None
 
 
 def compare(op: RelOp, left: Term, right: Term) -> bool:
@@ -368,15 +699,12 @@ def _plan_from_list(items: tuple[Term, ...]) -> Plan | None:
     return Plan(trig, None if context == atom("true") else context, body.code, name, annots)
 
 
-def _univ(left: Term, right: Term, s: Subst, q: Query) -> Iterator[Subst]:
+def _univ(left: Term, right: Term, s: Subst, q: Query) -> Subst | None:
     """``p(a)[x] =.. [default, p, [a], [x]]``: a literal and its namespace, functor, arguments
     and annotations, as Jason 3's ``Literal.getAsListOfTerms``; a list without the namespace
     (``[p, [a], [x]]``, Jason 2's form) also builds a literal, in the default namespace."""
     if type(left) is CodeTerm and isinstance(left.code, Plan):
-        s1 = unify(_plan_as_list(left.code), right, s, q)
-        if s1 is not None:
-            yield s1
-        return
+        return unify(_plan_as_list(left.code), right, s, q)
     if (
         type(right) is ListTerm
         and len(right.items) == 4
@@ -385,19 +713,13 @@ def _univ(left: Term, right: Term, s: Subst, q: Query) -> Iterator[Subst]:
     ):
         plan = _plan_from_list(tuple(resolve(t, s, q) for t in right.items))
         if plan is not None:
-            s1 = unify(left, CodeTerm(plan), s, q)
-            if s1 is not None:
-                yield s1
-            return
+            return unify(left, CodeTerm(plan), s, q)
     if type(left) is Struct:
         lit: Struct = left
         functor = Struct(lit.functor, negated=True) if lit.negated else atom(lit.functor)
         ns = lit.ns if lit.ns is not None else DEFAULT_NS
         as_list = ListTerm((ns, functor, ListTerm(lit.args), ListTerm(lit.annots)))
-        s1 = unify(as_list, right, s, q)
-        if s1 is not None:
-            yield s1
-        return
+        return unify(as_list, right, s, q)
     if type(right) is ListTerm and right.items and right.tail is None:
         items = right.items
         ns_term: Term | None = None
@@ -415,15 +737,9 @@ def _univ(left: Term, right: Term, s: Subst, q: Query) -> Iterator[Subst]:
                 built = Struct(
                     name.lstrip("~"), args.items, sorted_annots(annots.items), negated, namespace
                 )
-                s1 = unify(left, built, s, q)
-                if s1 is not None:
-                    yield s1
-                return
+                return unify(left, built, s, q)
         if type(head) in (Number, String) and len(items) == 1:
-            s1 = unify(left, head, s, q)
-            if s1 is not None:
-                yield s1
-            return
+            return unify(left, head, s, q)
 
     raise ReasoningError(
         "invalid_univ",

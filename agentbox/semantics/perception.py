@@ -12,7 +12,7 @@ from agentbox.semantics.beliefs import SOURCE_PERCEPT, BeliefBase
 from agentbox.semantics.state import Event
 from agentbox.semantics.step import PERCEIVE, Step
 
-__all__ = ["perceive"]
+__all__ = ["perceive", "perceives_change"]
 
 
 def perceive(step: Step, percepts: Iterable[Struct]) -> None:
@@ -53,6 +53,18 @@ def perceive(step: Step, percepts: Iterable[Struct]) -> None:
             step.events += (Event(Trigger(TriggerOp.ADD, TriggerType.BELIEF, a)),)
     step.set_beliefs(after)
     step.fired |= PERCEIVE
+
+
+def perceives_change(bb: BeliefBase, percepts: Iterable[Struct]) -> bool:
+    """Whether BUF would change the base ``bb`` on ``percepts`` (a belief added or removed):
+    while it would not, a runner may leave an agent with nothing else to do asleep."""
+    if bb.sensed is percepts:
+        return False
+    if isinstance(percepts, tuple) and bb.perceived is not None:
+        known = bb.perceived.get(percepts)
+        if known is not None:
+            return known[0] is not bb
+    return _updated(bb, percepts)[0] is not bb
 
 
 def _updated(

@@ -32,6 +32,7 @@ from agentbox.semantics.beliefs import SOURCE_SELF, BeliefBase, has_source
 from agentbox.semantics.code import code_terms
 from agentbox.semantics.compile import compile_context, compile_match
 from agentbox.semantics.literals import event_literal
+from agentbox.semantics.logic import DEFAULT_MAX_DEPTH
 from agentbox.semantics.state import Cont, Event
 from agentbox.semantics.terms import free_vars, resolve
 
@@ -219,7 +220,8 @@ class AgentConfig:
     """What does not change while an agent runs: its name, the internal actions and functions
     it can call, the interpreter's settings and, when the agent runs in a system that knows
     them, the names of the agents it can send messages to (``agents``; None: not known, any
-    name is accepted)."""
+    name is accepted). ``max_depth`` bounds the rule calls nested in one query: deeper, the
+    query fails with a ``recursion_limit`` error naming the rule."""
 
     __slots__ = (
         "agents",
@@ -240,7 +242,7 @@ class AgentConfig:
         query_actions: dict[str, Any],
         functions: dict[tuple[str, int], Callable[..., Term]],
         source: str | None = None,
-        max_depth: int = 400,
+        max_depth: int = DEFAULT_MAX_DEPTH,
         tick: int = 1,
         warnings: tuple[str, ...] = (),
         agents: frozenset[str] | None = None,

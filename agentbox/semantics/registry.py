@@ -35,6 +35,7 @@ from agentbox.semantics.errors import UNKNOWN, ReasoningError
 
 __all__ = [
     "BODY_ACTIONS",
+    "EAGER_ANSWERS",
     "FUNCTIONS",
     "NOT_IN_CONTEXT",
     "QUERY_ACTIONS",
@@ -78,18 +79,35 @@ def _as_reasoning_error(name: str, e: Exception) -> ReasoningError:
     return ReasoningError(UNKNOWN, f"{name}: {type(e).__name__}: {e}")
 
 
+# the iterators of answers computed at once (``iter((s,))``): nothing can fail while reading them
+EAGER_ANSWERS: tuple[type, ...] = (type(iter(())), type(iter([])))
+
+
 def _guarded_query(name: str, fn: Callable[..., Iterator[Any]]) -> Callable[..., Iterator[Any]]:
     def guarded(args: Any, s: Any, q: Any) -> Iterator[Any]:
         try:
-            yield from fn(args, s, q)
+            answers = fn(args, s, q)
         except ReasoningError:
             raise
         except Exception as e:
             raise _as_reasoning_error(name, e) from e
+        if type(answers) in EAGER_ANSWERS:  # answers computed already: no wrapper needed
+            return answers
+        return _guarded_answers(name, answers)
 
     guarded.__wrapped__ = fn  # type: ignore[attr-defined]
     guarded.__doc__ = fn.__doc__
     return guarded
+
+
+def _guarded_answers(name: str, answers: Iterator[Any]) -> Iterator[Any]:
+    """The answers of a lazy internal action, its unexpected exceptions made failures."""
+    try:
+        yield from answers
+    except ReasoningError:
+        raise
+    except Exception as e:
+        raise _as_reasoning_error(name, e) from e
 
 
 def _guarded_body(name: str, fn: Callable[..., Any]) -> Callable[..., Any]:

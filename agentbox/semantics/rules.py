@@ -45,7 +45,16 @@ from agentbox.semantics.errors import IA_FAILED, ReasoningError
 from agentbox.semantics.failure import generate_goal_deletion, goal_deletion_from_event
 from agentbox.semantics.fork import Join, exec_fork, exec_join
 from agentbox.semantics.kernel import advance, call_names, clr_int, join_values, proceed, requeue
-from agentbox.semantics.literals import event_literal, fresh_names, loc_of, show, trigger_text
+from agentbox.semantics.literals import (
+    event_literal,
+    fresh_names,
+    fresh_var,
+    goal_literal,
+    is_canonical,
+    loc_of,
+    show,
+    trigger_text,
+)
 from agentbox.semantics.logic import Query, solve, solve_first
 from agentbox.semantics.messages import handle_message
 from agentbox.semantics.program import PlanLibrary
@@ -67,7 +76,7 @@ from agentbox.semantics.step import (
     Option,
     Step,
 )
-from agentbox.semantics.terms import FRESH, Subst, free_vars, resolve, settle, substitute, unify
+from agentbox.semantics.terms import Subst, free_vars, resolve, settle, substitute, unify
 from agentbox.semantics.wake import atomic_blocked
 
 if TYPE_CHECKING:
@@ -133,6 +142,8 @@ def sel_ev(step: Step, selection: Selection) -> list[Step]:
             step.events = step.events[:idx] + step.events[idx + 1 :]
             step.fired |= SEL_EV
             return [step]
+    if selection.first_only:
+        return [_take_event(step, 0)]
     choices = selection.select_event(step)
     if len(choices) == 1:
         return [_take_event(step, choices[0])]
@@ -223,7 +234,7 @@ def _context_error(step: Step, plan: CompiledPlan, err: ReasoningError) -> None:
 def sel_appl(step: Step, selection: Selection, options: list[Option]) -> list[Step]:
     """SelAppl: the selection function chooses among the applicable options (Jason's: the
     first). No option: the event's goal fails, or the event is discarded."""
-    chosen = selection.select_option(step, options)
+    chosen = options[:1] if selection.first_only else selection.select_option(step, options)
     if len(chosen) == 1:
         if chosen[0].effects is not None:
             _restore_context_effects(step, chosen[0].effects)
@@ -285,32 +296,32 @@ def add_im(step: Step) -> None:
         return
     ims = i.ims
     top = ims[-1]
-    tt = top.trigger
     body = top.body
-    if (
-        t.op is _ADD
-        and t.type is not _BELIEF
-        and tt.op is _ADD
-        and tt.type is not _BELIEF
-        and body is not None
-        and body.next is None
-        and type(tt.literal) is Struct
-        and type(t.literal) is Struct
-        and tt.literal.functor == t.literal.functor
-        and len(tt.literal.args) == len(t.literal.args)
-    ):
-        ret = _tro_ret(ims[-2], top, step.query) if len(ims) > 1 else None
-        step.running += (Intention(i.iid, (*ims[:-1], IM(plan, t, plan.body, opt.subst, ret))),)
-        step.fired |= ADD_IM_TRO
-        return
-    step.running += (Intention(i.iid, (*ims, IM(plan, t, plan.body, opt.subst))),)
+    if body is not None and body.next is None and t.op is _ADD and t.type is not _BELIEF:
+        tt = top.trigger
+        if tt.op is _ADD and tt.type is not _BELIEF:
+            a, b = tt.literal, t.literal
+            if (
+                type(a) is Struct
+                and type(b) is Struct
+                and a.functor == b.functor
+                and len(a.args) == len(b.args)
+            ):
+                if len(ims) > 1:
+                    im = IM(plan, t, plan.body, opt.subst, _tro_ret(ims[-2], top, step.query))
+                    step.running += (i.replace_top(im),)
+                else:
+                    step.running += (Intention(i.iid, (IM(plan, t, plan.body, opt.subst),)),)
+                step.fired |= ADD_IM_TRO
+                return
+    step.running += (i.push(IM(plan, t, plan.body, opt.subst)),)
     step.fired |= ADD_IM
 
 
+# enumeration members read once (a class attribute of an Enum costs a lookup each time)
 _ADD = TriggerOp.ADD
-
-
 _BELIEF = TriggerType.BELIEF
+_ACHIEVE = TriggerType.ACHIEVE
 
 
 def _tro_ret(base: IM, top: IM, q: Query) -> tuple[Term, ...] | None:
@@ -319,12 +330,14 @@ def _tro_ret(base: IM, top: IM, q: Query) -> tuple[Term, ...] | None:
     n = len(call_names(base, q))
     if n == 0:
         return None
-    own = top.ret if top.ret is not None else tuple(Var(f"{FRESH}{k}") for k in range(1, n + 1))
-    assert top.body is not None
-    f = top.body.formula
-    lit = resolve(f.term, top.subst, q)  # type: ignore[union-attr]
-    renaming = fresh_names(free_vars(lit))
-    return tuple(substitute(resolve(r, top.subst, q), renaming) for r in own)
+    own = top.ret if top.ret is not None else tuple([fresh_var(k) for k in range(1, n + 1)])
+    # the names ``top``'s goal renamed #1... (recorded by AchvGl as it posted the goal)
+    names = call_names(top, q)
+    sub = top.subst
+    if is_canonical(names):  # the goal passed its #k on as they were: nothing to rename
+        return tuple([resolve(r, sub, q) for r in own])
+    renaming = fresh_names(names)
+    return tuple([substitute(resolve(r, sub, q), renaming) for r in own])
 
 
 def proc_act(step: Step) -> Intention | None:
@@ -369,6 +382,8 @@ def sel_int(step: Step, selection: Selection) -> list[Step]:
             step.intention = step.selected.iid
             step.fired |= SEL_INT
             return [step]
+    if selection.first_only:
+        return [_take_intention(step, 0)]
     choices = selection.select_intention(step)
     if len(choices) == 1:
         return [_take_intention(step, choices[0])]
@@ -421,15 +436,15 @@ def exec_int(step: Step) -> None:
 
 def achv_gl(step: Step, i: Intention, im: IM, d: Deed) -> None:
     """AchvGl: ``!g`` posts the goal as an event that carries the intention, which waits on it."""
-    lit = event_literal(d.term, im.subst, step.query)
-    step.events += (Event(Trigger(TriggerOp.ADD, TriggerType.ACHIEVE, lit), i),)
+    lit, im.calls = goal_literal(d.term, im.subst, step.query)
+    step.events += (Event(Trigger(_ADD, _ACHIEVE, lit), i),)
 
 
 def achv_gl_new_focus(step: Step, i: Intention, im: IM, d: Deed) -> None:
     """AchvGl with a new focus: ``!!g`` posts the goal as an external event (a new intention
     will pursue it) and the plan goes on."""
     lit = event_literal(d.term, im.subst, step.query)
-    step.events += (Event(Trigger(TriggerOp.ADD, TriggerType.ACHIEVE, lit)),)
+    step.events += (Event(Trigger(_ADD, _ACHIEVE, lit)),)
     proceed(step, i, advance(im))
 
 

@@ -56,6 +56,8 @@ class Selection:
     name = "jason"
     # how many applicable options select_option needs (see rules.appl_pl)
     wanted = "first"
+    # the choice is always the first of each (see JasonSelection)
+    first_only = False
 
     def select_event(self, step: Step) -> list[int]:
         """Indices (into ``step.events``) of the events to try, as alternatives."""
@@ -75,6 +77,14 @@ class Selection:
 
 class JasonSelection(Selection):
     """Jason's default selection functions."""
+
+    # always the first event, option and intention: the rules take them without asking
+    # (a subclass may choose otherwise, so it asks)
+    first_only = True
+
+    def __init_subclass__(cls, **kwargs: object) -> None:
+        super().__init_subclass__(**kwargs)
+        cls.first_only = False
 
 
 class PrioritySelection(Selection):

@@ -100,7 +100,7 @@ class IM:
     optimisation replaced the IM the caller called.
     """
 
-    __slots__ = ("_hash", "body", "plan", "ret", "subst", "trigger")
+    __slots__ = ("_hash", "body", "calls", "plan", "ret", "subst", "trigger")
 
     def __init__(
         self,
@@ -116,6 +116,9 @@ class IM:
         self.subst = subst
         self.ret = ret
         self._hash: int | None = None
+        # the free variables of the current goal, instantiated, once known (a cache that
+        # takes no part in equality: see ``kernel.call_names``)
+        self.calls: tuple[str, ...] | None = None
 
     def with_body(self, body: Cont | None, subst: Subst | None = None) -> IM:
         return IM(self.plan, self.trigger, body, self.subst if subst is None else subst, self.ret)
@@ -161,15 +164,18 @@ class Intention:
 
     __slots__ = ("_hash", "atomic", "iid", "ims")
 
-    def __init__(self, iid: int, ims: tuple[IM, ...], held: bool = False) -> None:
+    def __init__(
+        self, iid: int, ims: tuple[IM, ...], held: bool = False, atomic: bool | None = None
+    ) -> None:
         self.iid = iid
         self.ims = ims
-        atomic = held
-        if not atomic:
-            for im in ims:
-                if im.plan.atomic:
-                    atomic = True
-                    break
+        if atomic is None:  # not known by the caller: look at every plan (a deep stack: slow)
+            atomic = held
+            if not atomic:
+                for im in ims:
+                    if im.plan.atomic:
+                        atomic = True
+                        break
         self.atomic = atomic
         self._hash: int | None = None
 
@@ -178,10 +184,13 @@ class Intention:
         return self.ims[-1]
 
     def replace_top(self, im: IM) -> Intention:
-        return Intention(self.iid, (*self.ims[:-1], im))
+        # no plan below the top is atomic when this intention is not: no need to look again
+        return Intention(
+            self.iid, (*self.ims[:-1], im), atomic=None if self.atomic else im.plan.atomic
+        )
 
     def push(self, im: IM) -> Intention:
-        return Intention(self.iid, (*self.ims, im))
+        return Intention(self.iid, (*self.ims, im), atomic=None if self.atomic else im.plan.atomic)
 
     def __eq__(self, other: object) -> bool:
         return self is other or (

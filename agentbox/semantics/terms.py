@@ -617,6 +617,24 @@ def free_vars(t: Term, s: Subst | None = None, out: list[str] | None = None) -> 
         out = []
     if t.ground:
         return out
+    if s is None and type(t) is Struct and t.ns is None:
+        # the usual literal, walked here argument by argument (the same order)
+        for part in (t.args, t.annots):
+            for a in part:
+                if a.ground:
+                    continue
+                if type(a) is Var and not a.annots:
+                    name = a.name
+                    if name[0] != "_" and name not in out:
+                        out.append(name)
+                else:
+                    _free_vars(a, None, out)
+        return out
+    _free_vars(t, s, out)
+    return out
+
+
+def _free_vars(t: Term, s: Subst | None, out: list[str]) -> None:
     stack: list[Any] = [t]
     while stack:
         x = stack.pop()
@@ -650,7 +668,6 @@ def free_vars(t: Term, s: Subst | None = None, out: list[str] | None = None) -> 
             stack.append(x.operand)
         elif tx is CodeTerm:
             stack.extend(reversed(list(code_terms(x))))
-    return out
 
 
 def substitute(t: Term, mapping: dict[str, Term]) -> Term:
@@ -721,9 +738,11 @@ def settle(s: Subst, q: Evaluator | None) -> Subst:
     """Keep a plan's substitution canonical after a query: bindings of the query's own
     (renamed-apart) variables are folded into the plan's, and any such variable still unbound
     is renamed ``#n`` after the variables the plan already knows."""
-    extra = [k for k in s if k[0] == FRESH and k[1] == "r"]
-    if not extra:
-        return s
+    if not any(k[0] == FRESH and k[1] == "r" for k in s) and not any(
+        not v.ground and any(n[0] == FRESH and n[1] == "r" for n in free_vars(v))
+        for v in s.values()
+    ):
+        return s  # (a rule's answer binds only the query's variables, maybe to renamed ones)
     out: Subst = {}
     for k, v in s.items():
         if k[0] == FRESH and k[1] == "r":

@@ -703,7 +703,7 @@ def test_verbose_names_selection_and_each_cycle(tmp_path: Path) -> None:
     assert (
         err[3].startswith("[v] cycle 3; event +!h[source(self)]; plan ") and "(v.asl:3)" in err[3]
     )
-    assert err[-1] == "agentbox: run ended (idle) after 3 rounds"
+    assert err[-1] == "agentbox: run ended (idle) after 3 rounds, 3 reasoning cycles"
     r = agentbox("v.asl", "-v", "--selection", "priority", cwd=tmp_path)
     assert lines(r.stderr)[0] == "[v] selection: priority"
     r = agentbox("v.asl", "-v", "--env", "accept", cwd=tmp_path)

@@ -124,13 +124,17 @@ def test_percepts_gained_and_lost_are_events() -> None:
         -light(S) <- .print("dark again").""",
         "eye",
     )
+    # the round (the environment's count), not the agent's cycles: an agent asleep with
+    # unchanged percepts is not given a cycle (see test_sleeping_agents_are_not_cycled)
     seen: list[tuple[int, list[str]]] = []
-    runner = Runner([agent], Light(), RunOptions(), io.StringIO(), io.StringIO())
-    runner.observers.append(lambda a, t: seen.append((a.cycles, list(t.outputs))))
+    light = Light()
+    runner = Runner([agent], light, RunOptions(), io.StringIO(), io.StringIO())
+    runner.observers.append(lambda a, t: seen.append((light.round, list(t.outputs))))
     result = runner.run()
     assert result.reason == "idle"
     assert [(c, o) for c, o in seen if o] == [(3, ["light on"]), (6, ["dark again"])]
     assert not agent.believes("light(on)")
+    assert agent.cycles == 2  # the two rounds the light changed: nothing else to do
 
 
 def test_no_environment_keeps_beliefs_and_skips_idle_agents() -> None:
