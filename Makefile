@@ -35,11 +35,11 @@ system-deps:
 	fi
 
 lint: $(STAMP)
-	$(BIN)/ruff check agentbox checker tests benchmarks models
-	$(BIN)/ruff format --check agentbox checker tests benchmarks models
+	$(BIN)/ruff check agentbox checker tests benchmarks models examples
+	$(BIN)/ruff format --check agentbox checker tests benchmarks models examples
 
 typecheck: $(STAMP)
-	$(BIN)/mypy agentbox checker models/grid/model.py
+	$(BIN)/mypy agentbox checker models/grid/model.py examples/authors/navigator_world.py
 
 unit: $(STAMP) system-deps
 	$(BIN)/pytest

@@ -128,6 +128,8 @@ class Runner:
         # synchronous runs: which agents have something to do (indices in self.agents)
         self._index = {a.name: i for i, a in enumerate(self.agents)}
         self._next: set[int] | None = None  # to visit next round (None: every agent)
+        # an agent that ran last round cannot sleep (so the system is not quiet)
+        self._restless = False
         self._todo: list[int] = []  # this round's visits still to come (a heap)
         self._current: int | None = None  # the agent whose cycle is running
 
@@ -286,7 +288,7 @@ class Runner:
     def _quiet(self) -> bool:
         """Nothing can happen in the system before some deadline: no events, running
         intentions, messages or action results anywhere."""
-        if self.inbox or self._outbox or any(self.feedback.values()):
+        if self._restless or self.inbox or self._outbox or any(self.feedback.values()):
             return False
         if self._next is not None:  # the others are asleep
             agents = self.agents
@@ -364,6 +366,7 @@ class Runner:
             self._next = set()
             stop = False
             busy = False
+            restless = False
             last = -1
             while todo:
                 i = heapq.heappop(todo)
@@ -392,10 +395,12 @@ class Runner:
                         )
                 stop = stop or step.stopped
                 busy = busy or bool(step.events or step.running or step.mailbox)
+                restless = restless or not agent.can_sleep
                 if not agent.asleep or agent.name in self.feedback or agent.name in self.inbox:
                     self._next.add(i)
                 elif not perceivable:
                     self._sleep(i, alarms)
+            self._restless = restless
             self._post()
             rounds += 1
             if stop:
