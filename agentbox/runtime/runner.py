@@ -130,6 +130,7 @@ class Runner:
         self._next: set[int] | None = None  # to visit next round (None: every agent)
         # an agent that ran last round cannot sleep (so the system is not quiet)
         self._restless = False
+        self._awake: set[int] = set()  # agents not asleep after their last cycle
         self._todo: list[int] = []  # this round's visits still to come (a heap)
         self._current: int | None = None  # the agent whose cycle is running
 
@@ -364,6 +365,7 @@ class Runner:
             # with percepts, every agent perceives (and runs if they change its beliefs)
             todo = self._todo = list(everyone) if perceivable else sorted(self._next)
             self._next = set()
+            awake, self._awake = self._awake, set()  # those not asleep after their last cycle
             stop = False
             busy = False
             restless = False
@@ -375,7 +377,7 @@ class Runner:
                 last = i
                 agent = agents[i]
                 percepts = self._percepts(agent) if perceivable else None
-                if not self._due(agent, percepts):
+                if i not in awake and not self._due(agent, percepts):
                     if not perceivable:
                         self._sleep(i, alarms)
                     continue
@@ -395,8 +397,11 @@ class Runner:
                         )
                 stop = stop or step.stopped
                 busy = busy or bool(step.events or step.running or step.mailbox)
-                restless = restless or not agent.can_sleep
-                if not agent.asleep or agent.name in self.feedback or agent.name in self.inbox:
+                if not agent.asleep:  # (an agent asleep can sleep)
+                    restless = restless or not agent.can_sleep
+                    self._awake.add(i)
+                    self._next.add(i)
+                elif agent.name in self.feedback or agent.name in self.inbox:
                     self._next.add(i)
                 elif not perceivable:
                     self._sleep(i, alarms)
