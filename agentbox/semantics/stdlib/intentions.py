@@ -374,7 +374,7 @@ def wait(call: Call) -> bool:
     default, so runs are reproducible). ``.wait({+e})`` waits for an event unifying with
     ``+e``, ``.wait(Condition)`` until a formula holds; both take an optional timeout, after
     which the ``.wait`` fails (``error(wait_timeout)``), and with a third argument they do not
-    fail but bind it to the time waited in milliseconds (see ``rules._wake``)."""
+    fail but bind it to the time waited in milliseconds (see ``wake.wake``)."""
     args = call.args
     if not args or len(args) > 3:
         raise ReasoningError(
