@@ -63,7 +63,6 @@ def _agent(
 
 
 def _literals(text: str, where: Path) -> list:
-
     t = parse_term(f"[{text}]", str(where))
     assert isinstance(t, ListTerm)
     out = []

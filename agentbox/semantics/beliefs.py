@@ -411,7 +411,6 @@ class BeliefBase:
         return h
 
     def __repr__(self) -> str:
-
         shown = [
             format_term(b) if isinstance(b, Struct) else format_term(b.head) + " :- ..."
             for b in self

@@ -9,9 +9,10 @@ from typing import Any
 
 from agentbox.lang.ast import Deed, Number, String, Struct, Term, Trigger, TriggerOp, atom
 from agentbox.lang.order import sorted_annots
+from agentbox.lang.printer import print_trigger
 from agentbox.semantics.errors import ReasoningError
 from agentbox.semantics.fork import drop_other_branches, fork_point
-from agentbox.semantics.literals import loc_of, show, trigger_text
+from agentbox.semantics.literals import loc_of, show
 from agentbox.semantics.state import Event, Intention
 from agentbox.semantics.step import FAIL, Failure, Step
 from agentbox.semantics.terms import resolve, unify
@@ -136,7 +137,7 @@ def generate_goal_deletion(
     shown = message or (f"{show(code)} failed" if code is not None else kind)
     step.fired |= FAIL
     if found is None or ended:
-        step.failures += (Failure(kind, shown, where, trigger_text(im.trigger), not ended),)
+        step.failures += (Failure(kind, shown, where, print_trigger(im.trigger), not ended),)
         return
     fail, intention, _ = found
     lit = fail.literal
@@ -145,7 +146,7 @@ def generate_goal_deletion(
         annots = with_given_annots(annots, extra, lit.annots)
     if type(lit) is Struct:
         lit = lit.with_annots(sorted_annots((*lit.annots, *annots)))
-    step.failures += (Failure(kind, shown, where, trigger_text(im.trigger), False),)
+    step.failures += (Failure(kind, shown, where, print_trigger(im.trigger), False),)
     step.events += (Event(Trigger(fail.op, fail.type, lit), intention),)
 
 
@@ -164,7 +165,7 @@ def goal_deletion_from_event(step: Step, e: Event, kind: str, message: str) -> N
     ended = i is not None and fork_failure(step, i, found[2] if found is not None else None)
     where = loc_of(t.literal)
     if found is None or ended:
-        step.failures += (Failure(kind, message, where, trigger_text(t), not ended),)
+        step.failures += (Failure(kind, message, where, print_trigger(t), not ended),)
         return
     fail, intention, _ = found
     lit = fail.literal
@@ -172,5 +173,5 @@ def goal_deletion_from_event(step: Step, e: Event, kind: str, message: str) -> N
         lit = lit.with_annots(
             sorted_annots((*lit.annots, *error_annots(kind, message, t.literal, t.literal.loc)))
         )
-    step.failures += (Failure(kind, message, where, trigger_text(t), False),)
+    step.failures += (Failure(kind, message, where, print_trigger(t), False),)
     step.events += (Event(Trigger(fail.op, fail.type, lit), intention),)

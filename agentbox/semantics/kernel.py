@@ -35,6 +35,8 @@ def clr_int(step: Step, i: Intention) -> Intention | None:
     the plan that called it, whose goal formula is then done; a finished ``-!g`` plan stands for
     the goal that failed (the plans above that goal are discarded). None when the whole
     intention is done."""
+    if i.ims and i.ims[-1].body is not None:  # the usual case: nothing finished, no copy
+        return i
     ims = list(i.ims)
     q = step.query
     cleared = False

@@ -8,9 +8,9 @@ from __future__ import annotations
 
 from typing import Any
 
-from agentbox.lang.ast import Struct, Term, Trigger, Var
+from agentbox.lang.ast import Struct, Term, Var
 from agentbox.lang.order import sorted_annots
-from agentbox.lang.printer import format_term, print_trigger
+from agentbox.lang.printer import format_term
 from agentbox.semantics.beliefs import SOURCE_SELF, has_source
 from agentbox.semantics.compile import compile_builder
 from agentbox.semantics.errors import ReasoningError
@@ -25,7 +25,6 @@ __all__ = [
     "is_canonical",
     "loc_of",
     "show",
-    "trigger_text",
 ]
 
 
@@ -113,13 +112,7 @@ def _with_source(lit: Term) -> Struct:
 
 
 def show(t: Any) -> str:
-
     return format_term(t) if not isinstance(t, str) else t
-
-
-def trigger_text(t: Trigger) -> str:
-
-    return print_trigger(t)
 
 
 def loc_of(t: Any) -> str | None:

@@ -114,7 +114,6 @@ class Query:
         return lambda args: f(args, self)
 
     def takes_unground(self, name: str, arity: int) -> bool:
-
         return takes_unground(self.functions_table.get((name, arity)))
 
     def fresh(self, names: list[str]) -> dict[str, Term]:

@@ -38,6 +38,7 @@ from agentbox.lang.ast import (
     While,
 )
 from agentbox.lang.order import sorted_annots
+from agentbox.lang.printer import print_trigger
 from agentbox.semantics.beliefs import SOURCE_SELF, has_source
 from agentbox.semantics.calls import Call
 from agentbox.semantics.control import ForEach, Loop, exec_for, exec_if, exec_while
@@ -53,7 +54,6 @@ from agentbox.semantics.literals import (
     is_canonical,
     loc_of,
     show,
-    trigger_text,
 )
 from agentbox.semantics.logic import Query, solve, solve_first
 from agentbox.semantics.messages import handle_message
@@ -227,7 +227,7 @@ def _context_error(step: Step, plan: CompiledPlan, err: ReasoningError) -> None:
     """An error while checking a plan (its trigger or context): as in Jason, the plan is not
     applicable and the error is reported (a failure that drops nothing)."""
     assert step.event is not None
-    trigger = trigger_text(step.event.trigger)
+    trigger = print_trigger(step.event.trigger)
     step.failures += (Failure(err.kind, err.message, plan.location, trigger, False, plan.name),)
 
 
@@ -263,11 +263,13 @@ def no_applicable_plan(step: Step, relevant: bool) -> bool:
     kind = "applicable" if relevant else "relevant"
     if t.is_goal:
         step.fired |= REL2 if not relevant else APPL2
-        msg = f"found a goal for which there is no {kind} plan: {trigger_text(t)}"
+        msg = f"found a goal for which there is no {kind} plan: {print_trigger(t)}"
         if t.is_addition:
             goal_deletion_from_event(step, e, f"no_{kind}", msg)
         else:
-            step.failures += (Failure(f"no_{kind}", msg, loc_of(t.literal), trigger_text(t), True),)
+            step.failures += (
+                Failure(f"no_{kind}", msg, loc_of(t.literal), print_trigger(t), True),
+            )
         return False
     if e.intention is not None:
         i = e.intention

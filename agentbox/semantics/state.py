@@ -144,7 +144,6 @@ class IM:
         return h
 
     def __repr__(self) -> str:
-
         return f"IM({print_trigger(self.trigger)}, plan {self.plan.name})"
 
 
@@ -234,7 +233,6 @@ class Event:
         return h
 
     def __repr__(self) -> str:
-
         where = "" if self.intention is None else f" in intention {self.intention.iid}"
         return f"Event({print_trigger(self.trigger)}{where})"
 
@@ -312,7 +310,6 @@ class Message:
         return hash(self._key())
 
     def __repr__(self) -> str:
-
         return f"Message({self.sender} -> {self.receiver}: {self.ilf} {format_term(self.content)})"
 
 
