@@ -136,18 +136,27 @@ def test_a_broken_actions_py_is_reported_in_one_line(tmp_path: Path) -> None:
         load_project([str(tmp_path / "shop.mas2j")])
 
 
+MINIMAL_MODEL = """
+from agentbox.models import Effect, Outcome, WorldModel
+
+class Shop(WorldModel):
+    default_scenario = "none"
+    def load_scenario(self, path): return None
+    def beliefs(self, scenario): return []
+    def initial(self, scenario): return 0
+    def percepts(self, scenario, world, agent): return ()
+    def execute(self, scenario, world, agent, action): return Effect(world)
+    def render(self, scenario, world, beliefs): return ""
+    def describe(self, scenario, world): return ""
+    def outcome(self, scenario, world): return Outcome(True, "done")
+"""
+
+
 def test_a_model_folder_registers_its_actions_py(tmp_path: Path, clean_registry: None) -> None:
     folder = tmp_path / "shop"
     folder.mkdir()
     (folder / "actions.py").write_text(ACTIONS, encoding="utf-8")
-    (folder / "model.py").write_text(
-        "def load_scenario(path): return None\n"
-        "def scenarios(): return []\n"
-        "def beliefs(s): return []\n"
-        "def goals(s): return []\n"
-        "def environment(s): return None\n",
-        encoding="utf-8",
-    )
+    (folder / "model.py").write_text(MINIMAL_MODEL, encoding="utf-8")
     load_model(folder)
     assert "shop.beep" in registry.BODY_ACTIONS
     (folder / "actions.py").write_text("import no_such_module\n", encoding="utf-8")

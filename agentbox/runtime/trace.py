@@ -145,7 +145,7 @@ def trace_document(
     scenario: str | None = None,
     loop_start: int | None = None,
     result: dict[str, Any] | None = None,
-    grid: list[dict[str, Any]] | None = None,
+    world: list[dict[str, Any]] | None = None,
 ) -> dict[str, Any]:
     """The whole trace document."""
     doc: dict[str, Any] = {
@@ -160,6 +160,6 @@ def trace_document(
     }
     if result is not None:
         doc["result"] = result
-    if grid is not None:
-        doc["world"] = grid
+    if world is not None:
+        doc["world"] = world
     return doc

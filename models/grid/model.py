@@ -11,21 +11,30 @@ battery charges each round. Moving into an obstacle, a pedestrian or off the gri
 and counted as a collision; with an empty battery the robot cannot move.
 
 A scenario (``scenarios/*.toml``) gives the grid, the world, the map the robot is given (the
-true passable edges, plus any wrong ones), the battery and the mission. The checking face
-(for ``agentbox check``) is :func:`checking_model`.
+true passable edges, plus any wrong ones), the battery and the mission. :class:`GridModel` is
+the model (agentbox.models contract, docs/models.md): besides what the scenario scripts, a check
+lets a pedestrian step next to the robot and the battery drain, within its [check] table.
 """
 
 from __future__ import annotations
 
 import tomllib
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
 from agentbox.lang.ast import ListTerm, Number, Struct, atom
 from agentbox.lang.printer import format_term
-from agentbox.runtime.environment import Environment
+from agentbox.models import (
+    Action,
+    Effect,
+    History,
+    Outcome,
+    Proposition,
+    ScenarioError,
+    WorldModel,
+)
 
 DIRECTIONS: dict[str, tuple[int, int]] = {
     "up": (0, -1),
@@ -33,8 +42,6 @@ DIRECTIONS: dict[str, tuple[int, int]] = {
     "left": (-1, 0),
     "right": (1, 0),
 }
-HERE = Path(__file__).parent
-default_scenario = "paper"
 
 # The [check] table: how much the checking face's environment may do, at most, in a run.
 CHECK_BOUNDS = {
@@ -42,10 +49,6 @@ CHECK_BOUNDS = {
     "pedestrian_cells": "the cells where they may step in (default: any free cell)",
     "drains": "how many times the battery may lose a unit more than the robot's actions use (default 0)",
 }
-
-
-class ScenarioError(Exception):
-    """A scenario file that is not right, with a one-line message."""
 
 
 @dataclass(frozen=True)
@@ -192,11 +195,6 @@ def _scenario(path: Path, data: dict[str, Any]) -> Scenario:
     return Scenario(**fields)
 
 
-def scenarios() -> list[str]:
-    """The scenarios shipped with the model."""
-    return sorted(p.stem for p in (HERE / "scenarios").glob("*.toml"))
-
-
 def beliefs(s: Scenario) -> list[Struct]:
     """What the robot is told: the map, the station and the resource bounds."""
     out: list[Struct] = []
@@ -303,18 +301,16 @@ def sense(s: Scenario, w: World) -> tuple[Struct, ...]:
     return got
 
 
-def act(s: Scenario, w: World, action: Struct) -> tuple[World, bool, str]:
+def act(s: Scenario, w: World, action: Action) -> tuple[World, bool, str]:
     """The robot's action: the new world, whether it succeeded, and what happened (for logs)."""
-    name = action.functor
-    arg = (
-        action.args[0].functor if len(action.args) == 1 and type(action.args[0]) is Struct else None
-    )
+    name = action.name
+    arg = action.args[0] if len(action.args) == 1 and type(action.args[0]) is str else None
     if name == "station" and arg in ("dock", "undock"):
         if s.at(*w.position) != s.charger:
             return w, False, "station: not at the charger"
         return _with(w, docked=arg == "dock"), True, ""
     if w.battery <= 0:
-        return w, False, f"{format_term(action)}: the battery is empty"
+        return w, False, f"{format_term(action.term)}: the battery is empty"
     w = _with(w, battery=max(w.battery - s.battery_drain, 0))
     if name == "move" and arg in DIRECTIONS:
         if w.docked:
@@ -348,7 +344,7 @@ def act(s: Scenario, w: World, action: Struct) -> tuple[World, bool, str]:
         )
         note = "; ".join(f"the pedestrian at {c} steps away" for c in gone)
         return _with(w, standing=w.standing - near, walking=walking), True, note
-    return w, False, f"unknown action {format_term(action)}"
+    return w, False, f"unknown action {format_term(action.term)}"
 
 
 def _with(w: World, **changes: Any) -> World:
@@ -394,169 +390,135 @@ def _edges(beliefs: Sequence[Struct]) -> set[tuple[str, str]]:
     }
 
 
-# ---- running: agentbox run --------------------------------------------------------------------
+# ---- the model ---------------------------------------------------------------------------------
 
 
-class GridWorld(Environment):
-    """The grid world as an environment for the runners (one robot), keeping a run's counts."""
+class GridModel(WorldModel):
+    """The grid world for ``agentbox run`` and ``agentbox check``. In a check, within the bounds
+    of the scenario's [check] table, at any round a pedestrian may step next to the robot
+    (``pedestrian(C)``) and the battery may lose a unit (``drain``)."""
 
-    def __init__(self, scenario: Scenario) -> None:
-        self.scenario = scenario
-        self.reset()
+    percept_signatures = (
+        "position/2",
+        "resource/1",
+        "docked/1",
+        "obstacle/1",
+        "map/1",
+        "pedestrian/1",
+    )
 
-    def reset(self, seed: int | None = None) -> None:
-        self.world = start(self.scenario)
-        self.collisions = 0
-        self.actions = 0
-        self.recharges = 0
-        self.lowest_battery = self.world.battery
-        self.log: list[str] = []
+    default_scenario = "paper"
 
-    def percepts(self, agent: str) -> list[Struct]:
-        return list(sense(self.scenario, self.world))
+    legend = (
+        ("R", "the robot"),
+        ("#", "an obstacle the robot's map knows"),
+        ("?", "an obstacle its map still has an edge into"),
+        ("P", "a pedestrian"),
+        ("C", "the charger"),
+        (".", "a free cell"),
+        ("Ra", "a mark, then the name of its cell: the robot at cell a"),
+    )
 
-    def execute(self, agent: str, action: Struct) -> bool:
-        before = self.world
-        self.world, ok, note = act(self.scenario, before, action)
-        self.actions += 1
-        self.collisions += self.world.collided
-        self.recharges += self.world.docked and not before.docked
-        self.lowest_battery = min(self.lowest_battery, self.world.battery)
-        if note:
-            self.log.append(note)
-        return ok
+    def load_scenario(self, path: Path) -> Scenario:
+        return load_scenario(path)
 
-    def update(self) -> None:
-        self.world = next_round(self.scenario, self.world)
+    def beliefs(self, scenario: Scenario) -> list[Struct]:
+        return beliefs(scenario)
 
-    def finished(self) -> bool:
-        return True
+    def goals(self, scenario: Scenario) -> list[Struct]:
+        return goals(scenario)
 
-    @property
-    def location(self) -> str | None:
-        return self.scenario.at(*self.world.position)
-
-    def outcome(self) -> tuple[bool, str]:
-        """Whether the mission completed: the robot is at its destination."""
-        here, there = self.location, self.scenario.destination
-        if here == there:
-            return True, ""
-        why = " with an empty battery" if self.world.battery <= 0 else ""
-        return False, f"the robot stopped at {here}{why}, not at {there}"
-
-    def statistics(self) -> dict[str, int]:
-        return {
-            "actions": self.actions,
-            "collisions": self.collisions,
-            "recharges": self.recharges,
-            "lowest battery": self.lowest_battery,
-        }
-
-    def render(self, beliefs: Sequence[Struct] | None = None) -> str:
-        return render(self.scenario, self.world, beliefs) + f", collisions {self.collisions}"
-
-
-def environment(scenario: Scenario) -> GridWorld:
-    return GridWorld(scenario)
-
-
-# ---- checking: agentbox check -------------------------------------------------------------------
-
-
-class GridChecking:
-    """The grid world for the checker: besides what the scenario scripts, within the bounds of
-    its [check] table, at any round a pedestrian may step next to the robot (``pedestrian(C)``)
-    and the battery may lose a unit (``drain``); or nothing more happens (``quiet``)."""
-
-    def __init__(self, scenario: Scenario) -> None:
-        self.scenario = scenario
+    def initial(self, scenario: Scenario) -> World:
+        """The world before the first round, with the check's budgets (a run never spends
+        them: it takes no disturbances)."""
         bounds = scenario.check
-        self.pedestrians = int(bounds.get("pedestrians", 0))
-        self.drains = int(bounds.get("drains", 0))
-        cells = bounds.get("pedestrian_cells")
-        self.pedestrian_cells = frozenset(cells) if cells else None
+        return start(scenario, int(bounds.get("pedestrians", 0)), int(bounds.get("drains", 0)))
 
-    def initial(self) -> World:
-        return start(self.scenario, self.pedestrians, self.drains)
+    def percepts(self, scenario: Scenario, world: World, agent: str) -> tuple[Struct, ...]:
+        return sense(scenario, world)
 
-    def outcomes(self, w: World) -> list[tuple[str, World]]:
-        s = self.scenario
-        w = next_round(s, w)
-        out = [("quiet", w)]
+    def execute(self, scenario: Scenario, world: World, agent: str, action: Action) -> Effect:
+        after, ok, note = act(scenario, world, action)
+        return Effect(after, ok, note)
+
+    def advance(self, scenario: Scenario, world: World) -> World:
+        return next_round(scenario, world)
+
+    def disturbances(self, scenario: Scenario, world: World) -> list[tuple[str, World]]:
+        s, w = scenario, world
+        out: list[tuple[str, World]] = []
         if w.pedestrians_left:
+            cells = s.check.get("pedestrian_cells")
+            allowed = frozenset(cells) if cells else None
             x, y = w.position
             taken = pedestrians_at(s, w)
             for dx, dy in DIRECTIONS.values():
                 cell = s.at(x + dx, y + dy)
                 if cell is None or cell in s.obstacles or cell in taken:
                     continue
-                if self.pedestrian_cells is not None and cell not in self.pedestrian_cells:
+                if allowed is not None and cell not in allowed:
                     continue
-                out.append(
-                    (
-                        f"pedestrian({cell})",
-                        _with(
-                            w, standing=w.standing | {cell}, pedestrians_left=w.pedestrians_left - 1
-                        ),
-                    )
+                stepped = _with(
+                    w, standing=w.standing | {cell}, pedestrians_left=w.pedestrians_left - 1
                 )
+                out.append((f"pedestrian({cell})", stepped))
         if w.drains_left and w.battery > 0:
             out.append(("drain", _with(w, battery=w.battery - 1, drains_left=w.drains_left - 1)))
         return out
 
-    def percepts(self, w: World, agent: str) -> tuple[Struct, ...]:
-        return sense(self.scenario, w)
+    def propositions(self) -> Mapping[str, Proposition]:
+        return PROPOSITIONS
 
-    def execute(self, w: World, agent: str, action: Struct) -> tuple[World, bool]:
-        w, ok, _note = act(self.scenario, w, action)
-        return w, ok
+    def render(self, scenario: Scenario, world: World, beliefs: Sequence[Struct] | None) -> str:
+        return render(scenario, world, beliefs)
 
-    def proposition(self, name: str, args: tuple[str, ...]) -> Any:
-        """The model's atoms: ``at(Cell)``, ``at_destination``, ``collision`` (the last action
-        ran into something), ``docked``, ``battery_empty``, ``battery_low`` (at or below the
-        robot's low mark), ``pedestrian_near``. None for any other."""
-        s = self.scenario
-        if name == "at" and len(args) == 1:
-            if args[0] not in s.cells:
-                return None
-            pos = s.cells[args[0]]
-            return lambda w: w.position == pos
-        if args:
-            return None
-        if name == "at_destination":
-            goal = s.cells[s.destination]
-            return lambda w: w.position == goal
-        simple = {
-            "collision": lambda w: w.collided,
-            "docked": lambda w: w.docked,
-            "battery_empty": lambda w: w.battery <= 0,
-            "battery_low": lambda w: w.battery <= s.battery_low,
-            "pedestrian_near": lambda w: any(
-                s.at(w.position[0] + dx, w.position[1] + dy) in pedestrians_at(s, w)
-                for dx, dy in DIRECTIONS.values()
-            ),
-        }
-        return simple.get(name)
-
-    def propositions(self) -> list[str]:
-        return [
-            "at(Cell)",
-            "at_destination",
-            "collision",
-            "docked",
-            "battery_empty",
-            "battery_low",
-            "pedestrian_near",
-        ]
-
-    def render(self, w: World, beliefs: Sequence[Struct] | None = None) -> str:
-        return render(self.scenario, w, beliefs)
-
-    def describe(self, w: World) -> str:
-        s = self.scenario
+    def describe(self, scenario: Scenario, world: World) -> str:
+        s, w = scenario, world
         peds = ",".join(sorted(pedestrians_at(s, w))) or "none"
-        return f"robot at {s.at(*w.position)}, battery {w.battery}{', docked' if w.docked else ''}, pedestrians {peds}"
+        docked = ", docked" if w.docked else ""
+        return f"robot at {s.at(*w.position)}, battery {w.battery}{docked}, pedestrians {peds}"
+
+    def outcome(self, scenario: Scenario, world: World) -> Outcome:
+        """The mission is complete when the robot is at its destination."""
+        here, there = scenario.at(*world.position), scenario.destination
+        if here == there:
+            return Outcome(True, "mission complete")
+        why = " with an empty battery" if world.battery <= 0 else ""
+        return Outcome(False, f"mission failed: the robot stopped at {here}{why}, not at {there}")
+
+    def statistics(self, scenario: Scenario, history: History) -> dict[str, int]:
+        """Actions, collisions, recharges (dockings) and the lowest battery of a run."""
+        steps: list[tuple[World, World]] = [(m.before, m.after) for m in history.actions()]  # type: ignore[misc]
+        worlds: list[World] = history.worlds()  # type: ignore[assignment]
+        return {
+            "actions": len(steps),
+            "collisions": sum(1 for _, after in steps if after.collided),
+            "recharges": sum(1 for before, after in steps if after.docked and not before.docked),
+            "lowest battery": min(w.battery for w in worlds),
+        }
 
 
-def checking_model(scenario: Scenario) -> GridChecking:
-    return GridChecking(scenario)
+def _pedestrian_near(s: Scenario, w: World) -> bool:
+    x, y = w.position
+    near = pedestrians_at(s, w)
+    return any(s.at(x + dx, y + dy) in near for dx, dy in DIRECTIONS.values())
+
+
+PROPOSITIONS: dict[str, Proposition] = {
+    "at": Proposition(
+        lambda s, w, cell: w.position == s.cells[cell],
+        "the robot is at the cell",
+        ("Cell",),
+        accepts=lambda s, cell: cell in s.cells,
+    ),
+    "at_destination": Proposition(
+        lambda s, w: w.position == s.cells[s.destination], "the robot is at its destination"
+    ),
+    "collision": Proposition(lambda s, w: w.collided, "the last action ran into something"),
+    "docked": Proposition(lambda s, w: w.docked, "the robot is docked at the charger"),
+    "battery_empty": Proposition(lambda s, w: w.battery <= 0, "the battery is empty"),
+    "battery_low": Proposition(
+        lambda s, w: w.battery <= s.battery_low, "the battery is at or below the robot's low mark"
+    ),
+    "pedestrian_near": Proposition(_pedestrian_near, "a pedestrian is next to the robot"),
+}

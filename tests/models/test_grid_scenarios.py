@@ -162,9 +162,9 @@ def test_run_prints_the_grid_category_changes_and_summary(tmp_path: Path) -> Non
     assert re.search(r"cycles \d+, actions 19, collisions 0, recharges 1", text)
 
 
-def test_no_grid_prints_logs_only() -> None:
+def test_no_world_prints_logs_only() -> None:
     out, err = io.StringIO(), io.StringIO()
-    run_model(GRID, scenario="mission", grid=False, out=out, err=err)
+    run_model(GRID, scenario="mission", world=False, out=out, err=err)
     assert "battery" not in out.getvalue().split("mission complete")[0]
     assert "[grid] movement: +!waypoint(a)" in out.getvalue()
 
@@ -186,6 +186,6 @@ def test_jason_default_selection_runs_into_the_pedestrian(tmp_path: Path) -> Non
 @pytest.mark.parametrize("scenario", ["mission", "map-error", "recharge", "paper"])
 def test_asynchronous_runs_complete_too(scenario: str) -> None:
     out, err = io.StringIO(), io.StringIO()
-    status = run_model(GRID, scenario=scenario, asynchronous=True, grid=False, out=out, err=err)
+    status = run_model(GRID, scenario=scenario, asynchronous=True, world=False, out=out, err=err)
     assert status == 0, out.getvalue() + err.getvalue()
     assert "mission complete" in out.getvalue()

@@ -16,7 +16,7 @@ from agentbox.verify.replay import replay_on_runtime
 
 from .mutants import MUTANTS, ROOT, Mutant, build
 
-LIBRARY = {p.name: p for p in load_properties(ROOT / "properties" / "grid.props")}
+LIBRARY = {p.name: p for p in load_properties(ROOT / "models" / "grid" / "grid.props")}
 
 
 def test_there_are_at_least_six_mutants_each_refuted_by_a_library_property() -> None:

@@ -151,7 +151,7 @@ def test_document_and_write(tmp_path: Path) -> None:
         scenario="s1",
         loop_start=0,
         result={"property": "p"},
-        grid=[{"x": 1}],
+        world=[{"x": 1}],
     )
     assert (full["scenario"], full["loop_start"], full["result"], full["world"]) == (
         "s1",

@@ -17,7 +17,7 @@ from agentbox.verify.replay import replay_in_checker
 ROOT = Path(__file__).resolve().parents[2]
 GRID = ROOT / "models" / "grid"
 MODEL = load_model(GRID)
-LIBRARY = load_properties(ROOT / "properties" / "grid.props")
+LIBRARY = load_properties(ROOT / "models" / "grid" / "grid.props")
 SCENARIOS = MODEL.scenario_names()
 
 
@@ -42,7 +42,8 @@ def test_a_run_is_a_path_of_the_state_graph(scenario: str, tmp_path: Path) -> No
     trace = tmp_path / "run.json"
     out = io.StringIO()
     assert (
-        run_model(GRID, scenario=scenario, trace_file=str(trace), grid=False, out=out, err=out) == 0
+        run_model(GRID, scenario=scenario, trace_file=str(trace), world=False, out=out, err=out)
+        == 0
     )
     doc = json.loads(trace.read_text())
     replay = replay_in_checker(doc)
