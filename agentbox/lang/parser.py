@@ -8,22 +8,25 @@ saying in words what was expected. No other exception escapes for any input text
 from __future__ import annotations
 
 import gc
+import os
 import threading
 from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path, PurePosixPath
 from typing import Any
 
-from lark import Lark
 from lark.parse_tree_builder import ExpandSingleChild
 from lark.parsers.lalr_analysis import Shift
 
 from agentbox.lang.ast import Body, Directive, Item, Plan, Program, String, Struct, Term
 from agentbox.lang.builder import Builder
 from agentbox.lang.errors import AgentSpeakSyntaxError
-from agentbox.lang.lexer import KEYWORDS, MAX_NESTING, LarkLexer, LexError, Tok, tokenize
+from agentbox.lang.files import read_text
+from agentbox.lang.lexer import KEYWORDS, MAX_NESTING, LexError, Tok, tokenize
 from agentbox.lang.namespaces import in_namespace
+from agentbox.lang.tables import load_lark
 
 __all__ = [
+    "JASON_JAR_ENV",
     "MAX_NESTING",
     "default_include_path",
     "parse_body",
@@ -35,32 +38,24 @@ __all__ = [
     "parse_term",
 ]
 
-GRAMMAR = Path(__file__).with_name("grammar.lark")
 PACKAGE_DIR = Path(__file__).resolve().parent.parent
 
-_STARTS = ("start", "term_start", "literal_start", "body_start", "plan_start", "formula_start")
+# The environment variable naming the folder that stands for Jason's jar in includes:
+# ``{ include("$jasonJar/test/jason/inc/a.asl") }`` reads ``$AGENTBOX_JASON_JAR/test/jason/inc/a.asl``.
+JASON_JAR_ENV = "AGENTBOX_JASON_JAR"
 
 
 class _Tables:
     """lark's LALR tables and tree-shaping callbacks for the grammar, ready for :func:`_drive`.
 
-    lark analyses ``grammar.lark`` (cached between runs) and provides, per rule, the callback
-    that filters anonymous tokens, inserts placeholders for absent optional parts and inlines
-    ``?rule``s before calling :class:`Builder`. The driver below runs those tables over the
+    lark analyses ``grammar.lark`` (tables shipped in the package: :mod:`agentbox.lang.tables`)
+    and provides, per rule, the callback that filters anonymous tokens, inserts placeholders for
+    absent optional parts and inlines ``?rule``s before calling :class:`Builder`. The driver below runs those tables over the
     tokens of :mod:`agentbox.lang.lexer`, which is what makes large programs parse quickly.
     """
 
     def __init__(self, builder: Builder) -> None:
-        lark = Lark(
-            GRAMMAR.read_text(encoding="utf-8"),
-            parser="lalr",
-            lexer=LarkLexer,
-            start=list(_STARTS),
-            maybe_placeholders=True,
-            transformer=builder,
-            strict=True,  # a shift/reduce conflict in the grammar is an error, not a guess
-            cache=True,
-        )
+        lark = load_lark(builder)
         inner = lark.parser.parser.parser  # ParsingFrontend -> LALR_Parser -> _Parser
         table = inner.parse_table
         callbacks = inner.callbacks
@@ -440,9 +435,12 @@ def _include(
     name = d.args[0].value
     here = Path(source).parent if source and not source.startswith("<") else Path.cwd()
     if name.startswith("$jasonJar/"):
-        # Jason's name for files inside its own jar: look for them on the include path.
+        # Jason's name for files inside its own jar: in the folder that stands for the jar
+        # (JASON_JAR_ENV), else looked for on the include path.
         rest = name[len("$jasonJar/") :]
-        candidates = [Path(p) / n for p in include_path for n in (rest, Path(rest).name)]
+        jar = os.environ.get(JASON_JAR_ENV)
+        candidates = [Path(jar) / rest] if jar else []
+        candidates += [Path(p) / n for p in include_path for n in (rest, Path(rest).name)]
     else:
         candidates = [here / name, *(Path(p) / name for p in include_path)]
     target = next((c for c in candidates if c.is_file()), None)
@@ -463,7 +461,7 @@ def _include(
         chain = " -> ".join(p.name for p in (*stack[stack.index(resolved) :], resolved))
         raise fail(f"include cycle: {chain}")
     try:
-        text = resolved.read_text(encoding="utf-8")
+        text = read_text(resolved)
     except (OSError, UnicodeDecodeError) as e:
         raise fail(f"cannot read the included file '{name}': {e}") from None
     module = len(d.args) > 1  # { include("m.asl", ns) }: a module, in the namespace ns
@@ -530,7 +528,7 @@ def parse_file(path: str | Path, include_path: Sequence[str | Path] | None = Non
     an :class:`AgentSpeakSyntaxError` naming the file."""
     p = Path(path)
     try:
-        text = p.read_text(encoding="utf-8")
+        text = read_text(p)
     except (OSError, UnicodeDecodeError) as e:
         reason = e.strerror if isinstance(e, OSError) and e.strerror else str(e)
         raise AgentSpeakSyntaxError(f"cannot read the file: {reason}", str(p), 0, 0) from None

@@ -22,7 +22,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import NamedTuple
 
+from agentbox.lang.files import read_text
+
 __all__ = ["AgentDecl", "Mas2jError", "MasDecl", "parse_mas2j"]
+
+
+# ``ag #N`` makes N agents: a bound well above any real system, so a typo cannot make a run
+# allocate millions of agents (Jason reads N as a Java int).
+MAX_COUNT = 10_000
 
 
 class Mas2jError(Exception):
@@ -63,18 +70,48 @@ class MasDecl:
     environment_args: tuple[str, ...] = ()
     source_paths: tuple[str, ...] = field(default_factory=tuple)
 
+    def source_folders(self) -> list[Path]:
+        """The folders searched for agent sources and includes: each ``aslSourcePath`` folder
+        relative to the project's folder, then — as Jason's ``SourcePath`` reads them, relative
+        to the working directory (Jason runs ``src/test/jason/unit_tests.mas2j`` from
+        ``jason-interpreter/``, its paths ``"src/test/jason/inc"``) — relative to the working
+        directory. ``$jasonJar/...`` folders are left to the include lookup."""
+        base = self.path.parent
+        out: list[Path] = []
+        for root in (base, Path(".")):
+            for folder in self.source_paths:
+                if folder.startswith("$"):
+                    continue
+                p = root / folder
+                if p not in out:
+                    out.append(p)
+        return out
+
     def source_file(self, agent: AgentDecl) -> Path:
         """Where the agent's program is: its file (``name.asl`` by default), looked up in the
-        project's folder and its ``aslSourcePath`` folders."""
+        project's folder and its ``aslSourcePath`` folders, then as Jason's
+        ``SourcePath.fixPath`` does: as written, then in each ``aslSourcePath`` folder, relative
+        to the working directory."""
         name = agent.source or f"{agent.name}.asl"
         if not name.endswith(".asl"):
             name += ".asl"
         base = self.path.parent
-        for folder in (*self.source_paths, "."):
-            candidate = base / folder / name
+        cwd = [Path(name), *(Path(folder) / name for folder in self.source_paths)]
+        for candidate in (*(base / folder / name for folder in (*self.source_paths, ".")), *cwd):
             if candidate.is_file():
                 return candidate
         return base / name
+
+
+def unique_name(base: str, taken: set[str]) -> str:
+    """The name an agent declared as ``base`` gets when ``taken`` are in use: ``base``, else
+    ``base_1``, ``base_2``... (Jason's ``BaseRuntimeServices.getNewAgentName``, so ``ag; ag;``
+    are two agents, ``ag`` and ``ag_1``)."""
+    name, n = base, 1
+    while name in taken:
+        name = f"{base}_{n}"
+        n += 1
+    return name
 
 
 _TOKEN = re.compile(
@@ -325,6 +362,9 @@ class _Parser:
             elif tok.kind == "sym" and word == "#":
                 self.i += 1
                 count = int(self.take("num", "a number after '#'"))
+                if count > MAX_COUNT:
+                    self.i -= 1
+                    raise self.fail(f"#{count}: at most {MAX_COUNT} agents of one declaration")
             elif tok.kind == "id" and word == "at":
                 self.location()
             elif first and tok.kind == "str":
@@ -364,7 +404,9 @@ class _Parser:
             if tok is None or tok.kind == "sym":
                 raise self.fail(f"expected the value of option '{key}', found {self.found()}")
             self.i += 1
-            out.append((key, tok.text[1:-1] if tok.kind == "str" else tok.text))
+            # a string's quotes go and its escaped quotes are unescaped (Jason's
+            # Settings.getUserParameter): goals="g(\\"a\\")" is the goal g("a")
+            out.append((key, tok.text[1:-1].replace('\\"', '"') if tok.kind == "str" else tok.text))
             if self.at("]"):
                 self.i += 1
                 return out
@@ -376,7 +418,7 @@ def parse_mas2j(path: str | Path) -> MasDecl:
     follow Jason's grammar."""
     p = Path(path)
     try:
-        text = p.read_text(encoding="utf-8")
+        text = read_text(p)
     except (OSError, UnicodeDecodeError) as e:
         raise Mas2jError(f"{p}: cannot read the file: {e}") from None
     return _Parser(p, text).mas()

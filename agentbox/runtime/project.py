@@ -13,10 +13,11 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from agentbox.lang.ast import ListTerm, Program, Struct
+from agentbox.lang.errors import AgentSpeakSyntaxError
 from agentbox.lang.parser import parse_file, parse_term
 from agentbox.runtime.agent import Agent
 from agentbox.runtime.environment import Environment, EnvironmentError, load_environment
-from agentbox.runtime.mas2j import Mas2jError, parse_mas2j
+from agentbox.runtime.mas2j import Mas2jError, parse_mas2j, unique_name
 from agentbox.runtime.pyfile import ACTIONS_FILE, PythonFileError, load_actions
 from agentbox.semantics.loader import load_agent
 from agentbox.semantics.selection import Selection
@@ -35,6 +36,8 @@ class Project:
     agents: list[Agent]
     env: Environment
     description: str
+    # the folders searched for the sources of agents created while it runs (.create_agent)
+    source_paths: tuple[str, ...] = ()
 
 
 def _agent(
@@ -42,8 +45,8 @@ def _agent(
     name: str,
     selection: Selection | None,
     include: list[str],
-    beliefs: str | None = None,
-    goals: str | None = None,
+    beliefs: list[Struct] | None = None,
+    goals: list[Struct] | None = None,
     parsed: dict[tuple[Path, tuple[str, ...]], Program] | None = None,
 ) -> Agent:
     """One agent of the file ``path``; ``parsed`` keeps the programs already parsed (a
@@ -55,20 +58,26 @@ def _agent(
         program = parse_file(path, include)
         if parsed is not None:
             parsed[key] = program
-    extra_beliefs = _literals(beliefs, path) if beliefs else []
-    extra_goals = _literals(goals, path) if goals else []
     return Agent(
-        load_agent(program, name, extra_beliefs=extra_beliefs, extra_goals=extra_goals), selection
+        load_agent(program, name, extra_beliefs=beliefs or [], extra_goals=goals or []), selection
     )
 
 
-def _literals(text: str, where: Path) -> list:
-    t = parse_term(f"[{text}]", str(where))
+def _literals(text: str | None, where: Path, agent: str, option: str) -> list[Struct]:
+    """The literals of an agent's ``beliefs=`` or ``goals=`` option, with errors reported
+    against the ``.mas2j`` file that gives them."""
+    if not text:
+        return []
+    bad = f"{where}: agent {agent}: the {option} option {text!r}"
+    try:
+        t = parse_term(f"[{text}]", str(where))
+    except AgentSpeakSyntaxError as e:
+        raise ProjectError(f"{bad}: {e.message}") from None
     assert isinstance(t, ListTerm)
     out = []
     for item in t.items:
         if not isinstance(item, Struct):
-            raise ProjectError(f"{where}: the option value {text!r} is not a list of literals")
+            raise ProjectError(f"{bad} is not a list of literals")
         out.append(item)
     return out
 
@@ -104,7 +113,7 @@ def load_project(
         seen.add(agent_name)
         agents.append(_agent(path, agent_name, selection, include))
     env = _environment(env_spec)
-    return Project(agents, env, " ".join(targets))
+    return Project(agents, env, " ".join(targets), tuple(include))
 
 
 def _environment(spec: str | None, args: tuple[str, ...] = ()) -> Environment:
@@ -129,6 +138,7 @@ def _from_mas2j(
         raise ProjectError(f"{path.parent / ACTIONS_FILE}: {e}") from None
     agents: list[Agent] = []
     parsed: dict[tuple[Path, tuple[str, ...]], Program] = {}
+    taken: set[str] = set()
     for decl in mas.agents:
         if decl.java_classes:
             kinds = ", ".join(f"{k} {v}" for k, v in decl.java_classes)
@@ -138,16 +148,20 @@ def _from_mas2j(
         source = mas.source_file(decl)
         if not source.is_file():
             raise ProjectError(f"{path}: the source of agent {decl.name} was not found ({source})")
-        search = [*include, *(str(mas.path.parent / sp) for sp in mas.source_paths)]
-        for name in decl.names():
+        search = [*include, *(str(folder) for folder in mas.source_folders())]
+        beliefs = _literals(decl.option("beliefs"), path, decl.name, "beliefs")
+        goals = _literals(decl.option("goals"), path, decl.name, "goals")
+        for declared in decl.names():
+            name = unique_name(declared, taken)
+            taken.add(name)
             agents.append(
                 _agent(
                     source,
                     name,
                     selection,
                     search,
-                    decl.option("beliefs"),
-                    decl.option("goals"),
+                    beliefs,
+                    goals,
                     parsed,
                 )
             )
@@ -156,4 +170,5 @@ def _from_mas2j(
             f"{path}: the environment {mas.environment} is a Java class; give an environment with "
             "--env (none, accept, module:Class or file.py:Class)"
         )
-    return Project(agents, _environment(env_spec), f"MAS {mas.name}")
+    folders = (*include, *(str(folder) for folder in mas.source_folders()))
+    return Project(agents, _environment(env_spec), f"MAS {mas.name}", folders)

@@ -10,13 +10,16 @@ import tomllib
 from pathlib import Path
 
 import lark
+import pytest
 from lark import Lark
 from lark.parse_tree_builder import ExpandSingleChild
 from lark.parsers.lalr_analysis import Reduce, Shift
 
+from agentbox.lang import tables
 from agentbox.lang.builder import Builder
 from agentbox.lang.lexer import LarkLexer
-from agentbox.lang.parser import GRAMMAR, parse_program
+from agentbox.lang.parser import parse_program
+from agentbox.lang.tables import GRAMMAR
 
 ROOT = Path(__file__).resolve().parents[2]
 STARTS = ("start", "term_start", "literal_start", "body_start", "plan_start", "formula_start")
@@ -32,7 +35,6 @@ def _lark() -> Lark:
         maybe_placeholders=True,
         transformer=Builder(),
         strict=True,
-        cache=True,
     )
 
 
@@ -84,3 +86,29 @@ def test_the_lalr_tables_have_the_shape_the_parser_reads() -> None:
 def test_the_driver_parses_with_those_tables() -> None:
     program = parse_program("b(1). +!g : b(X) & X > 0 <- .print(X); !g.", "<t>")
     assert len(program.items) == 2
+
+
+def test_lark_still_loads_serialised_parsers_from_plain_data() -> None:
+    """``agentbox/lang/tables.py`` ships ``Lark.memo_serialize`` data and reads it back with
+    ``Lark._load_from_dict`` (what ``Lark.load`` does after unpickling)."""
+    assert callable(getattr(Lark, "memo_serialize", None)), "Lark.memo_serialize is gone"
+    assert callable(getattr(Lark, "_load_from_dict", None)), "Lark._load_from_dict is gone"
+
+
+def test_the_shipped_tables_are_up_to_date_with_the_grammar() -> None:
+    content = tables.read(tables.TABLES)
+    assert content is not None, f"{tables.TABLES} is missing or not plain data: run `make tables`"
+    digest = tables.grammar_digest(GRAMMAR.read_text(encoding="utf-8"))
+    assert content["grammar_sha256"] == digest, "grammar.lark changed: run `make tables`"
+    assert content["lark"] == lark.__version__, "lark was upgraded: run `make tables`"
+
+
+def test_the_parser_comes_from_the_shipped_tables_not_from_analysis(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    def refuse(*_: object) -> Lark:
+        raise AssertionError("the grammar was analysed: the shipped tables were not used")
+
+    monkeypatch.setattr(tables, "build_lark", refuse)
+    front = tables.load_lark(Builder()).parser.parser.parser
+    assert front.parse_table.states and front.callbacks
