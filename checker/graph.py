@@ -2,7 +2,8 @@
 
 The format is `{"initial": [ids], "states": {"id": ["prop", ...]}, "edges": [[from, to] or
 [from, to, "label"]]}` with an optional `"atoms": [names]` declaring propositions that hold
-nowhere. State ids are strings; an edge without a label has the label "".
+nowhere. State ids are strings, or integers (read as the strings of their digits: `"initial":
+[0]` names the state `"0"`); an edge without a label has the label "".
 """
 
 from __future__ import annotations
@@ -19,6 +20,11 @@ _KEYS = {"initial", "states", "edges", "atoms"}
 
 class GraphError(ValueError):
     """A graph file or document that does not follow the format; the message is one line."""
+
+
+def _id(x: Any) -> Any:
+    """A state id as the graph keeps it: an integer (not a boolean) as its digits."""
+    return str(x) if type(x) is int else x
 
 
 class ExplicitGraph:
@@ -51,7 +57,11 @@ class ExplicitGraph:
 
     def evaluator(self, atom: str) -> Callable[[str], bool]:
         if atom not in self.atoms:
-            raise UnknownAtom(atom, 'no state of the graph lists it and it is not in "atoms"')
+            raise UnknownAtom(
+                atom,
+                "no state of the graph lists it; an atom true in no state is declared in the "
+                f'graph\'s "atoms" list: "atoms": [{json.dumps(atom)}]',
+            )
         props = self.props
         return lambda s: atom in props[s]
 
@@ -93,13 +103,16 @@ def graph_from_json(data: Any) -> ExplicitGraph:
     for sid, props in states.items():
         if not isinstance(props, list) or not all(isinstance(p, str) for p in props):
             raise GraphError(f"state {sid!r}: the props must be a list of strings")
-        labels[sid] = props
+        labels[_id(sid)] = props
     initial = data["initial"]
     if not isinstance(initial, list) or not initial:
         raise GraphError('"initial" must be a non-empty list of state ids')
+    initial = [_id(sid) for sid in initial]
     for i, sid in enumerate(initial):
         if not isinstance(sid, str):
-            raise GraphError(f"initial[{i}]: state ids are strings, got {json.dumps(sid)}")
+            raise GraphError(
+                f"initial[{i}]: state ids are strings or integers, got {json.dumps(sid)}"
+            )
         if sid not in labels:
             raise GraphError(f"initial[{i}]: unknown state id {sid!r}")
     edges_in = data["edges"]
@@ -107,12 +120,17 @@ def graph_from_json(data: Any) -> ExplicitGraph:
         raise GraphError('"edges" must be a list of [from, to] or [from, to, "label"]')
     edges: list[tuple[str, str, str]] = []
     for i, e in enumerate(edges_in):
+        if isinstance(e, list) and len(e) in (2, 3):
+            e = [_id(x) for x in e[:2]] + e[2:]
         if (
             not isinstance(e, list)
             or len(e) not in (2, 3)
             or not all(isinstance(x, str) for x in e)
         ):
-            raise GraphError(f'edge {i}: expected [from, to] or [from, to, "label"] of strings')
+            raise GraphError(
+                f'edge {i}: expected [from, to] or [from, to, "label"]: ids (strings or '
+                "integers) and a string"
+            )
         for end in e[:2]:
             if end not in labels:
                 raise GraphError(f"edge {i}: unknown state id {end!r}")

@@ -14,14 +14,17 @@ does not carry from one atom to another.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+import difflib
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from operator import attrgetter
 from typing import Any
 
-from agentbox.lang.ast import CodeTerm, Term, Trigger, TriggerType
+from agentbox.lang.ast import CodeTerm, ListTerm, Number, String, Term, Trigger, TriggerType, Var
 from agentbox.lang.errors import AgentSpeakSyntaxError
 from agentbox.lang.parser import parse_term
+from agentbox.lang.printer import format_term
+from agentbox.semantics.errors import ReasoningError
 from agentbox.semantics.logic import Query, solve_first
 from agentbox.semantics.state import AgentState
 from agentbox.semantics.terms import unify
@@ -36,6 +39,7 @@ __all__ = [
     "Predicate",
     "arity_error",
     "atoms_markdown",
+    "did_you_mean",
     "evaluator",
     "features",
     "split_atom",
@@ -103,7 +107,19 @@ def _desires(agent: AgentState, goal: Term) -> bool:
 
 
 def _believes(term: Term, _cat: CategoryOf) -> Predicate:
-    return lambda s: solve_first(term, {}, _query(s.agent)) is not None
+    """``believes(L)``: L must be a formula (not a number, a string, a list or a variable);
+    a formula that cannot be queried (``believes(.print(x))``) is reported as a bad atom."""
+    atom = f"believes({format_term(term)})"
+    if type(term) in (Number, String, ListTerm, Var):
+        raise UnknownAtom(atom, f"believes takes a formula to query, not {format_term(term)}")
+
+    def believes(s: State) -> bool:
+        try:
+            return solve_first(term, {}, _query(s.agent)) is not None
+        except ReasoningError as e:
+            raise UnknownAtom(atom, f"it cannot be queried: {e}") from None
+
+    return believes
 
 
 def _pending(t: Trigger, _cat: CategoryOf) -> Predicate:
@@ -280,16 +296,46 @@ def features(atoms: Iterable[str]) -> set[str]:
     return out
 
 
+# what a name argument names, by atom: a plan label for selected, a category for the others
+_NAMESPACE = {"selected": "label"}
+_WHAT = {"label": ("a plan label", "the plan labels"), "category": ("a category", "the categories")}
+
+
+def did_you_mean(word: str, known: Sequence[str]) -> str:
+    """`` (did you mean X?)`` when ``word`` is close to one of ``known``, else ``""``."""
+    close = difflib.get_close_matches(word, list(known), n=1)
+    return f" (did you mean {close[0]}?)" if close else ""
+
+
+def _known_name(atom: str, name: str, word: str, names: Mapping[str, Sequence[str]]) -> None:
+    """Raise :class:`UnknownAtom` when ``word`` names no category or plan label of the agent
+    (a misspelt name would make the atom never true and the property hold vacuously)."""
+    space = _NAMESPACE.get(name, "category")
+    known = names.get(space)
+    if known is None or word in known or (space == "label" and word in names.get("plan", ())):
+        return
+    one, every = _WHAT[space]
+    listed = f"{every} are: {', '.join(known)}" if known else f"the agent has no {every[4:]}"
+    raise UnknownAtom(
+        atom, f"{word} is not {one} of the agent{did_you_mean(word, known)}; {listed}"
+    )
+
+
 def evaluator(
-    atom: str, record: frozenset[str], model: CheckingModel, category: CategoryOf
+    atom: str,
+    record: frozenset[str],
+    model: CheckingModel,
+    category: CategoryOf,
+    names: Mapping[str, Sequence[str]] | None = None,
 ) -> Predicate:
     """The test of a state for ``atom``, in a system that records the features ``record``,
     with the world's propositions of ``model`` and the behaviour category of a trigger
-    ``category`` (raises :class:`checker.UnknownAtom`)."""
+    ``category`` (raises :class:`checker.UnknownAtom`); with ``names`` (``category`` and
+    ``label``: the agent's categories and plan labels) a name argument must be one of them."""
     name, args = split_atom(atom)
     entry = ATOMS.get(name)
     if entry is None:
-        return _world(model, atom, name, args)
+        return _world(model, atom, name, args, (names or {}).get("pattern", ()))
     if entry.feature is not None and entry.feature not in record:
         raise UnknownAtom(atom, f"the system was built without recording {entry.feature}")
     if len(args) != entry.arity:
@@ -299,6 +345,8 @@ def evaluator(
         word = args[0].strip()
         if not word.replace("_", "a").isalnum():
             raise UnknownAtom(atom, f"{name} takes a name, not {word!r}")
+        if names is not None:
+            _known_name(atom, name, word, names)
         value = word
     elif entry.kind == TRIGGER:
         value = _trigger(atom, args[0])
@@ -327,11 +375,15 @@ def _trigger(atom: str, text: str) -> Trigger:
     return trigger
 
 
-def _world(model: CheckingModel, atom: str, name: str, args: list[str]) -> Predicate:
+def _world(
+    model: CheckingModel, atom: str, name: str, args: list[str], patterns: Sequence[str]
+) -> Predicate:
     test = model.proposition(name, tuple(args))
     if test is None:
-        known = ", ".join([*ATOMS, *model.propositions()])
-        raise UnknownAtom(atom, f"the atoms are: {known}")
+        every = [*ATOMS, *model.propositions()]
+        hint = did_you_mean(name, [*patterns, *(e.split("(")[0] for e in every)])
+        listed = f"the patterns are: {', '.join(patterns)}; " if patterns else ""
+        raise UnknownAtom(atom, f"no atom {name}{hint}; {listed}the atoms are: {', '.join(every)}")
     return lambda s: bool(test(s.world))
 
 

@@ -11,10 +11,13 @@ from __future__ import annotations
 
 from typing import Any
 
-from agentbox.lang.printer import format_term
+from agentbox.lang.ast import Deed, Term, Var
+from agentbox.lang.printer import format_term, print_body
 from agentbox.runtime.trace import step_record, trace_document
 from agentbox.semantics.beliefs import SOURCE_PERCEPT
-from agentbox.semantics.step import Transition
+from agentbox.semantics.state import AgentState
+from agentbox.semantics.step import Step, Transition
+from agentbox.semantics.terms import Subst, free_vars, resolve
 from agentbox.verify.system import AgentSystem, State, Successor
 from checker import Trace
 
@@ -72,6 +75,8 @@ def explain(
             )
             rec["label"] = succ.label
             rec["category"] = _category(system, succ)
+            rec["unifier"] = _unifier(succ.step)
+            rec["formula_bound"] = _bound_formula(before.agent, succ.step)
         rec["world"] = model.render(state.world, list(state.agent.beliefs.beliefs()))
         rec["world_summary"] = model.describe(state.world)
         rec["atoms"] = list(step.atoms)
@@ -85,6 +90,8 @@ def explain(
         loop_start=trace.loop_start,
         result=result,
     )
+    world_model = getattr(model, "model", None)  # a WorldChecking's world model, if any
+    doc["legend"] = dict(getattr(world_model, "legend", ()))
     doc["property"] = property_name
     doc["formula"] = formula
     doc["loop_label"] = trace.loop_label
@@ -108,19 +115,137 @@ def _category(system: AgentSystem, succ: Successor) -> str | None:
     return system.categories.of(event.trigger)
 
 
+_SHOWN = 60  # the longest value of a variable shown in a unifier
+
+
+def _shown(t: Term) -> str:
+    text = format_term(t)
+    return text if len(text) <= _SHOWN else text[: _SHOWN - 1] + "…"
+
+
+def _unifier(step: Step) -> dict[str, str] | None:
+    """The bindings of the plan chosen, for the variables of its trigger and context (the
+    unifier that made it applicable), as text; None when no plan was chosen."""
+    option = step.option
+    if option is None:
+        return None
+    plan = option.plan.plan
+    names = free_vars(plan.trigger.literal)
+    if plan.context is not None:
+        free_vars(plan.context, None, names)
+    out: dict[str, str] = {}
+    for name in names:
+        if name.startswith("_") or name in out or name not in option.subst:
+            continue
+        value = resolve(option.subst[name], option.subst)
+        if type(value) is not Var:
+            out[name] = _shown(value)
+    return out
+
+
+def _running_subst(before: AgentState, step: Step) -> Subst | None:
+    """The bindings of the plan whose formula the step ran: the plan the step chose when it
+    began that plan, otherwise the top of the intention as the step found it."""
+    formula = step.formula
+    option = step.option
+    if option is not None:
+        body = option.plan.body
+        if body is not None and body.formula is formula:
+            return option.subst
+    for i in before.intentions():
+        if i.iid == step.intention:
+            top = i.top
+            body = top.body
+            # the formula run last may still be at the front (popped when the next one runs)
+            for _ in range(2):
+                if body is None:
+                    break
+                if body.formula is formula:
+                    return top.subst
+                body = body.next
+    return None
+
+
+def _bound_formula(before: AgentState, step: Step) -> str | None:
+    """The formula the step ran with its intention's bindings applied (``move(right)``)."""
+    formula = step.formula
+    if type(formula) is not Deed:
+        return None
+    subst = _running_subst(before, step)
+    if subst is None:
+        return None
+    return print_body((Deed(formula.kind, resolve(formula.term, subst), formula.loc),))
+
+
 def _bare(percept: str) -> str:
     return percept.removesuffix("[source(percept)]")
 
 
-def format_steps(doc: dict[str, Any], *, world: bool = True) -> str:
-    """A counterexample as text, TLC-like: numbered steps, the loop marked. Percepts show as
-    what the agent perceives, other belief changes as what it believes and forgets; the world
-    is drawn at the start and whenever it changes."""
+def _quiet(rec: dict[str, Any], previous: dict[str, Any]) -> bool:
+    """A step that only deliberates: no event, action, belief or percept change, failure,
+    message or output, and the environment and the true atoms as in the step before (folded
+    in text)."""
+    return not (
+        rec.get("event")
+        or rec["actions"]
+        or rec["beliefs_added"]
+        or rec["beliefs_removed"]
+        or rec["percepts_added"]
+        or rec["percepts_removed"]
+        or rec["failures"]
+        or rec["messages_sent"]
+        or rec["outputs"]
+        or rec.get("atoms") != previous.get("atoms")
+        or rec.get("environment") != previous.get("environment")
+    )
+
+
+FOLD = 3  # the fewest quiet steps in a row that are folded into one line
+
+
+def _folds(steps: list[dict[str, Any]], loop: int | None) -> dict[int, int]:
+    """Runs of quiet steps to fold: first index -> length (never step 0, the loop's first
+    step or the last step)."""
+    folds: dict[int, int] = {}
+    run: list[int] = []
+    for k, rec in enumerate(steps):
+        fold = 0 < k < len(steps) - 1 and rec["index"] != loop and _quiet(rec, steps[k - 1])
+        if fold:
+            run.append(k)
+        if not fold or k == len(steps) - 1:
+            if len(run) >= FOLD:
+                folds[run[0]] = len(run)
+            run = []
+    return folds
+
+
+def _self(belief: str) -> str:
+    return belief.removesuffix("[source(self)]")
+
+
+def format_steps(doc: dict[str, Any], *, world: bool = True, fold: bool = True) -> str:
+    """A counterexample as text, TLC-like: numbered steps, the loop marked. Each step reads as
+    the run: the event with its category, the plan with the unifier that chose it, the formula
+    with the intention's bindings applied, the actions and the belief changes (``+b``, ``-b``;
+    percepts as what the agent perceives). The world is drawn at the start and whenever it
+    changes; with ``fold``, runs of steps that only deliberate become one line (the JSON
+    trace keeps every step)."""
     lines: list[str] = []
     loop = doc.get("loop_start")
     drawn = None
-    for rec in doc["steps"]:
+    steps = doc["steps"]
+    folds = _folds(steps, loop) if fold else {}
+    skip_to = 0
+    for k, rec in enumerate(steps):
+        if k < skip_to:
+            continue
         i = rec["index"]
+        if k in folds:
+            n = folds[k]
+            last = steps[k + n - 1]["index"]
+            lines.append(f"… {n} reasoning cycles without actions (steps {i}–{last})")
+            skip_to = k + n
+            continue
         head = f"step {i}" if i else "step 0 (initial state)"
         if rec.get("environment"):
             head += f": environment {rec['environment']}"
@@ -134,19 +259,24 @@ def format_steps(doc: dict[str, Any], *, world: bool = True) -> str:
             lines.append("  perceives  " + ", ".join(changes))
         if rec.get("event"):
             category = f" [{rec['category']}]" if rec.get("category") else ""
-            lines.append(f"  event      {rec['event']}{category}")
+            unplanned = "" if rec.get("plan") else ", no applicable plan"
+            lines.append(f"  event      {rec['event']}{category}{unplanned}")
         if rec.get("plan"):
-            lines.append(f"  plan       {rec['plan']['label']} ({rec['plan']['location']})")
+            plan = f"  plan       {rec['plan']['label']} ({rec['plan']['location']})"
+            unifier = rec.get("unifier")
+            if unifier:
+                plan += " with " + ", ".join(f"{k}={v}" for k, v in unifier.items())
+            lines.append(plan)
         if rec.get("intention") is not None and rec.get("formula"):
-            lines.append(f"  intention  {rec['intention']}: {rec['formula']}")
+            formula = rec.get("formula_bound") or rec["formula"]
+            lines.append(f"  intention  {rec['intention']}: {formula}")
         for a in rec["actions"]:
             lines.append(f"  action     {a}")
-        for b in rec["beliefs_added"]:
-            if not b.endswith("[source(percept)]"):
-                lines.append(f"  believes   {b}")
-        for b in rec["beliefs_removed"]:
-            if not b.endswith("[source(percept)]"):
-                lines.append(f"  forgets    {b}")
+        changes = [f"+{_self(b)}" for b in rec["beliefs_added"] if not _percept(b)] + [
+            f"-{_self(b)}" for b in rec["beliefs_removed"] if not _percept(b)
+        ]
+        if changes:
+            lines.append("  beliefs    " + ", ".join(changes))
         for f in rec["failures"]:
             lines.append(
                 f"  failure    {f['goal']}: {f['message']}"
@@ -160,3 +290,7 @@ def format_steps(doc: dict[str, Any], *, world: bool = True) -> str:
     if loop is not None:
         lines.append(f"then back to step {loop}, forever")
     return "\n".join(lines)
+
+
+def _percept(belief: str) -> bool:
+    return belief.endswith("[source(percept)]")

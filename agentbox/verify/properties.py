@@ -27,6 +27,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from agentbox.errors import BadInput
+from agentbox.lang.files import read_text
 from agentbox.verify.atoms import ATOMS, arity_error
 from agentbox.verify.syntax import matching, split_args, string_end
 from checker import Fairness, LTLSyntaxError, parse
@@ -228,7 +229,9 @@ def load_properties(path: str | Path) -> list[Property]:
     """The properties of a ``.props`` file."""
     p = Path(path)
     try:
-        text = p.read_text(encoding="utf-8")
+        text = read_text(p)
     except OSError as e:
         raise PropertyFileError(f"{p}: cannot read it ({e.strerror})") from None
+    except UnicodeDecodeError as e:
+        raise PropertyFileError(f"{p}: not a text file (byte {e.start} is not UTF-8)") from None
     return parse_properties(text, str(p))

@@ -100,7 +100,7 @@ def test_syntax_error_shows_caret(graph_file: Path) -> None:
     r = run(str(graph_file), "--ltl", "G(req -> )")
     assert r.returncode == 2
     lines = r.stderr.splitlines()
-    assert lines[0].startswith("error: LTL syntax error at column 10")
+    assert lines[0].startswith("checker: LTL syntax error at column 10")
     assert lines[2].index("^") == lines[1].index(")")
 
 
@@ -144,7 +144,8 @@ def test_graph_validation_messages() -> None:
         ({"initial": ["a"], "states": {"a": "p"}, "edges": []}, "state 'a'"),
         ({"initial": ["a"], "states": {"a": []}, "edges": [["a"]]}, "edge 0: expected"),
         ({"initial": ["a"], "states": {"a": []}, "edges": [], "extra": 1}, "unknown key 'extra'"),
-        ({"initial": [1], "states": {"a": []}, "edges": []}, "state ids are strings"),
+        # integer ids are read as their digits (issue 17): a float is still refused
+        ({"initial": [1.5], "states": {"a": []}, "edges": []}, "state ids are strings"),
     ]
     for data, fragment in cases:
         with pytest.raises(GraphError) as info:

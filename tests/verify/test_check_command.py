@@ -70,7 +70,9 @@ def test_a_state_limit_gives_incomplete_and_exits_3() -> None:
         "-q",
     )
     assert r.returncode == 3
-    assert "incomplete (state limit of 20 reached)" in r.stdout
+    # rows are printed as each property finishes, so a reason goes at the end of its row
+    row = next(line for line in r.stdout.splitlines() if line.startswith("no-collision"))
+    assert row.split()[1] == "incomplete" and row.endswith("(state limit of 20 reached)")
 
 
 def test_an_ad_hoc_formula_with_patterns() -> None:
@@ -150,7 +152,7 @@ def test_a_run_replays_in_the_checker(tmp_path: Path) -> None:
 
 def test_a_tampered_trace_does_not_replay(tmp_path: Path) -> None:
     trace = tmp_path / "run.json"
-    agentbox("run", "models/grid", "--scenario", "mission", "--no-grid", "--trace", str(trace))
+    agentbox("run", "models/grid", "--scenario", "mission", "--no-world", "--trace", str(trace))
     doc = json.loads(trace.read_text())
     step = next(s for s in doc["steps"] if s["actions"])
     step["actions"] = ["move(up)"]

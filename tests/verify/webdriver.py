@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import base64
 import json
 import shutil
 import socket
@@ -98,6 +99,13 @@ class Browser:
 
     def keys(self, element: str, text: str) -> None:
         self._call("POST", self._s(f"/element/{element}/value"), {"text": text})
+
+    def screenshot(self) -> bytes:
+        """The page as a PNG image."""
+        return base64.b64decode(self._call("GET", self._s("/screenshot")))
+
+    def window_size(self, width: int, height: int) -> None:
+        self._call("POST", self._s("/window/rect"), {"width": width, "height": height})
 
     def close(self) -> None:
         try:
