@@ -2,7 +2,7 @@
 property, and the whole library's time.
 
     python benchmarks/bench_check_grid.py [--scenario paper] [--bounds P,D] [--intentions any]
-                                          [--runs N]
+                                          [--runs N] [--reduction]
 
 Each property is checked in a fresh process (so that its peak memory is its own), with the full
 reasoning cycle of the shipped grid robot; with ``--runs N`` (default 3) N times, and the
@@ -24,7 +24,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def one(prop_name: str, scenario: str, bounds: str | None, intentions: str) -> dict[str, object]:
+def one(
+    prop_name: str, scenario: str, bounds: str | None, intentions: str, reduction: bool = False
+) -> dict[str, object]:
     """Check one property here and return its figures."""
     from agentbox.runtime.models import load_model
     from agentbox.verify.checking import check_property
@@ -36,9 +38,9 @@ def one(prop_name: str, scenario: str, bounds: str | None, intentions: str) -> d
         pedestrians, drains = (int(x) for x in bounds.split(","))
         chosen = replace(chosen, check={"pedestrians": pedestrians, "drains": drains})
     prop = next(
-        p for p in load_properties(ROOT / "properties" / "grid.props") if p.name == prop_name
+        p for p in load_properties(ROOT / "models" / "grid" / "grid.props") if p.name == prop_name
     )
-    v = check_property(model, chosen, prop, intentions_any=intentions == "any")
+    v = check_property(model, chosen, prop, intentions_any=intentions == "any", reduction=reduction)
     r = v.result
     return {
         "property": prop_name,
@@ -58,14 +60,17 @@ def main() -> None:
     parser.add_argument("--bounds", help="P,D: pedestrian appearances and battery drains")
     parser.add_argument("--intentions", choices=["selection", "any"], default="selection")
     parser.add_argument("--runs", type=int, default=3)
+    parser.add_argument("--reduction", action="store_true", help="with the stutter reduction")
     parser.add_argument("--one", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.one:
-        print(json.dumps(one(args.one, args.scenario, args.bounds, args.intentions)))
+        print(
+            json.dumps(one(args.one, args.scenario, args.bounds, args.intentions, args.reduction))
+        )
         return
     from agentbox.verify.properties import load_properties
 
-    names = [p.name for p in load_properties(ROOT / "properties" / "grid.props")]
+    names = [p.name for p in load_properties(ROOT / "models" / "grid" / "grid.props")]
     label = args.scenario + (f" with bounds {args.bounds}" if args.bounds else "")
     print(
         f"grid library on {label} ({args.intentions} intentions), one process per property, best of {args.runs}"
@@ -89,6 +94,8 @@ def main() -> None:
         ]
         if args.bounds:
             cmd += ["--bounds", args.bounds]
+        if args.reduction:
+            cmd.append("--reduction")
         runs = []
         for _ in range(args.runs):
             out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout

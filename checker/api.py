@@ -7,12 +7,15 @@ from collections.abc import Callable, Sequence
 from dataclasses import replace
 from typing import Any
 
+from checker.checkpoint import Checkpointer, Resumed
+from checker.cluster import RayPool
 from checker.emptiness import find_fair_accepting_run
 from checker.explore import Exploration, Search, explore
 from checker.ltl.parser import LTLSyntaxError
 from checker.ltl.syntax import Formula, Not, render
 from checker.ltl.translate import translate
 from checker.monitor import Limits, Monitor, ProgressCallback, StderrProgress, gc_paused
+from checker.parallel import Backend, Distribution, ForkPool, InProcess, Plan, explore_partitioned
 from checker.product import Product
 from checker.props import (
     PropertyError,
@@ -46,6 +49,7 @@ def check(
     deadlock: bool = False,
     progress: bool | ProgressCallback = True,
     progress_interval: float = 2.0,
+    distribution: Distribution | None = None,
 ) -> Result:
     """Check an LTL formula or an invariant on `ts` (or only explore it, e.g. for deadlocks).
 
@@ -54,7 +58,9 @@ def check(
     `deadlock=True` a reachable state without successors is a violation too. `search` and
     `store` choose breadth- or depth-first order and full states or 64-bit fingerprints for
     explorations; LTL formulas not of the form `G p` always use the depth-first product search.
-    Any limit that stops the search makes the verdict `incomplete`. Raises `LTLSyntaxError`,
+    Any limit that stops the search makes the verdict `incomplete`. `distribution` spreads
+    breadth-first explorations over processes or a cluster, with checkpoints (see
+    `checker.parallel.Distribution`). Raises `LTLSyntaxError`,
     `UnknownAtom` or `PropertyError` (a ValueError) for bad properties.
     """
     if ltl is not None and invariant is not None:
@@ -76,7 +82,19 @@ def check(
     else:
         callback = progress
 
-    def run_explore(pred: Callable[[Any], bool] | None, dead: bool) -> Exploration:
+    def run_explore(
+        pred: Callable[[Any], bool] | None, dead: bool, formula: Formula | None = None
+    ) -> Exploration:
+        if distribution is not None:
+            return explore_partitioned(
+                ts,
+                _plan(ts, distribution, formula, dead, str(ltl or invariant or "")),
+                invariant=formula,
+                deadlock=dead,
+                limits=limits,
+                progress=callback,
+                progress_interval=progress_interval,
+            )
         return explore(
             ts,
             invariant=pred,
@@ -93,7 +111,9 @@ def check(
         evs = evaluators(ts, atoms_of(formula))
         pred = compile_predicate(formula, evs)
         text = invariant if isinstance(invariant, str) else render(formula)
-        return _from_exploration(ts, f"invariant {text}", run_explore(pred, deadlock), formula, evs)
+        return _from_exploration(
+            ts, f"invariant {text}", run_explore(pred, deadlock, formula), formula, evs
+        )
 
     if ltl is None:
         name = "deadlock freedom" if deadlock else "exploration"
@@ -110,7 +130,7 @@ def check(
     inv = invariant_of(formula)
     if inv is not None:
         res = _from_exploration(
-            ts, text, run_explore(compile_predicate(inv, evs), False), formula, evs
+            ts, text, run_explore(compile_predicate(inv, evs), False, inv), formula, evs
         )
         if res.violation == "invariant violated":
             res = _replace(res, violation="safety violation (G p)")
@@ -202,3 +222,26 @@ def _trace(
 
 def _replace(res: Result, **changes: Any) -> Result:
     return replace(res, **changes)
+
+
+def _plan(
+    ts: TransitionSystem[Any],
+    dist: Distribution,
+    invariant: Formula | None,
+    deadlock: bool,
+    name: str,
+) -> Plan:
+    """The backend and checkpoints a distributed search runs with."""
+    factory = dist.factory or (lambda: ts)
+    key = dist.key or name
+    resume = Resumed(dist.resume, key, dist.workers) if dist.resume is not None else None
+    directory = dist.checkpoint or dist.resume
+    ckpt = Checkpointer(directory, key, dist.checkpoint_every) if directory is not None else None
+    backend: Backend
+    if dist.cluster is not None:
+        backend = RayPool(dist.cluster, dist.workers, factory, invariant, deadlock)
+    elif dist.workers > 1:
+        backend = ForkPool(dist.workers, factory, invariant, deadlock)
+    else:
+        backend = InProcess(factory, invariant, deadlock)
+    return Plan(backend, ckpt, resume)

@@ -24,7 +24,7 @@ from typing import Any, Literal
 
 from checker.fingerprint import FingerprintTable, collision_probability, fingerprint
 from checker.lasso import CycleFinder, lasso
-from checker.monitor import Limits, Monitor
+from checker.monitor import LimitReached, Limits, Monitor, after_states
 from checker.product import Edge, Node, Product
 from checker.scc import strongly_connected_components
 from checker.store import StoreKind
@@ -134,9 +134,12 @@ def find_fair_accepting_run(
     search = _Search(product, idx, limits, monitor)
     found: _Found | None = None
     try:
-        search.run()
+        with monitor.watch():
+            search.run()
     except _Found as f:
         found = f
+    except LimitReached as e:  # a state's expansion outlasted a limit
+        found = _Found("limit", reason=after_states(e.reason, search.system_states))
     seconds = monitor.elapsed()
     peak = monitor.finish()
     common: dict[str, Any] = {
@@ -194,7 +197,7 @@ class _Search:
         cap = sys.maxsize if limits.max_states is None else limits.max_states
         max_depth = sys.maxsize if limits.max_depth is None else limits.max_depth
         monitor = self.monitor
-        poll_at = Monitor.POLL_EVERY
+        poll_at = monitor.stride
 
         # DFS frames (parallel lists); frame 0 is a virtual node whose edges are the initial nodes
         f_node: list[Node | None] = [None]
@@ -252,10 +255,11 @@ class _Search:
                         r_in.append(m)
                         r_any.append(enabled)
                         r_all.append(enabled)
-                        if count >= poll_at:
-                            poll_at = count + Monitor.POLL_EVERY
+                        if count >= poll_at or monitor.due:
                             reason = monitor.poll(count, transitions, len(f_node) - 1, self.deepest)
+                            poll_at = count + monitor.stride
                             if reason is not None:
+                                reason = after_states(reason, system_states)
                                 raise _Found("limit", reason=reason)
                         continue
                     if not iw:

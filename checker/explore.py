@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from typing import Any, Literal
 
 from checker.fingerprint import MASK64, PHI, SALT, collision_probability
-from checker.monitor import Limits, Monitor, ProgressCallback
+from checker.monitor import LimitReached, Limits, Monitor, ProgressCallback, after_states
 from checker.store import (
     FingerprintStore,
     FullStore,
@@ -85,10 +85,14 @@ def explore(
         raise ValueError(f"search must be 'bfs' or 'dfs', not {search!r}")
     stats = _Stats()
     try:
-        run(ts, visited, invariant, deadlock, limits, monitor, stats)
+        with monitor.watch():
+            run(ts, visited, invariant, deadlock, limits, monitor, stats)
         stop = None
     except _Stop as s:
         stop = s
+    except LimitReached as e:  # a state's expansion outlasted a limit
+        n = min(len(visited), _state_cap(limits))
+        stop = _Stop("limit", reason=after_states(e.reason, n))
     seconds = monitor.elapsed()
     peak = monitor.finish()
     path = None
@@ -194,7 +198,7 @@ def _bfs_full(
     depth = 0
     transitions = 0
     expanded = 0
-    poll_at = Monitor.POLL_EVERY
+    poll_at = monitor.stride
     try:
         while frontier:
             last_level = max_depth is not None and depth >= max_depth
@@ -220,12 +224,12 @@ def _bfs_full(
                 if not n and deadlock:
                     raise _Stop("violation", violation="deadlock", state=s)
                 expanded += 1
-                if expanded >= poll_at:
-                    poll_at = expanded + Monitor.POLL_EVERY
+                if expanded >= poll_at or monitor.due:
                     queue = len(frontier) + len(nxt)
                     reason = monitor.poll(len(parent), transitions, queue, depth)
+                    poll_at = expanded + monitor.stride
                     if reason is not None:
-                        raise _Stop("limit", reason=reason)
+                        raise _Stop("limit", reason=after_states(reason, len(parent)))
             frontier = nxt
             if nxt:
                 depth += 1
@@ -258,7 +262,7 @@ def _bfs_fingerprint(
     depth = 0
     transitions = 0
     expanded = 0
-    poll_at = Monitor.POLL_EVERY
+    poll_at = monitor.stride
     base = 0
     try:
         while frontier:
@@ -303,12 +307,12 @@ def _bfs_fingerprint(
                 if not n and deadlock:
                     raise _Stop("violation", violation="deadlock", state=s)
                 expanded += 1
-                if expanded >= poll_at:
-                    poll_at = expanded + Monitor.POLL_EVERY
+                if expanded >= poll_at or monitor.due:
                     queue = len(frontier) - k + len(nxt)
                     reason = monitor.poll(len(fps), transitions, queue, depth)
+                    poll_at = expanded + monitor.stride
                     if reason is not None:
-                        raise _Stop("limit", reason=reason)
+                        raise _Stop("limit", reason=after_states(reason, len(fps)))
             base += len(frontier)
             frontier = nxt
             if nxt:
@@ -339,7 +343,7 @@ def _dfs(
     deepest = 0
     transitions = 0
     expanded = 0
-    poll_at = Monitor.POLL_EVERY
+    poll_at = monitor.stride
     try:
         while stack:
             s = stack.pop()
@@ -367,11 +371,11 @@ def _dfs(
             if not n and deadlock:
                 raise _Stop("violation", violation="deadlock", state=s)
             expanded += 1
-            if expanded >= poll_at:
-                poll_at = expanded + Monitor.POLL_EVERY
+            if expanded >= poll_at or monitor.due:
                 reason = monitor.poll(len(visited), transitions, len(stack), deepest)
+                poll_at = expanded + monitor.stride
                 if reason is not None:
-                    raise _Stop("limit", reason=reason)
+                    raise _Stop("limit", reason=after_states(reason, len(visited)))
     finally:
         stats.transitions = transitions
         stats.max_depth = deepest

@@ -13,6 +13,7 @@ recording more would split states that the property cannot tell apart.
 
 from __future__ import annotations
 
+import gc
 from collections.abc import Iterable, Iterator, Sequence
 from typing import Any
 
@@ -31,12 +32,66 @@ from agentbox.semantics.selection import (
 from agentbox.semantics.state import AgentState
 from agentbox.semantics.step import Option, Step
 from agentbox.verify.atoms import Predicate, evaluator
+from agentbox.verify.properties import PATTERNS
 from agentbox.verify.states import FEATURES, NOTHING, LastStep, State
 from agentbox.verify.world import CheckingModel
 
 __all__ = ["FEATURES", "AgentSystem", "LastStep", "State", "Successor"]
 
 FAILED_ACTION = "the environment failed the action"  # as the runner reports it
+NO_NAMES: frozenset[str] = frozenset()  # `frozenset()` is a new 216-byte object each time
+
+SHARED_LIMIT = 1 << 14
+"""Entries of a generation of :class:`Shared` (see there): enough for the states of a few
+breadth-first levels, where equal parts and repeated reasoning cycles meet."""
+ROUNDS_LIMIT = 1 << 11  # successors of stutter states: whole states, so fewer kept
+COMPACT_LIMIT = 1 << 11  # with fingerprints, where the tables would hold most of the memory
+# A reasoning step and its query refer to each other (Step.query.step), so each cycle leaves
+# a little cyclic garbage, which the searches (that pause the collector) would keep to the
+# end: it was most of a search's memory. The youngest generation holds only the objects made
+# since the last collection, so collecting it every few hundred cycles is cheap.
+COLLECT_EVERY = 256
+
+
+class Shared:
+    """A bounded table of values shared between states: a lookup finds a key in the current
+    generation or the one before (moving it forward), and a full current generation becomes
+    the old one, the older forgotten. Equal parts of states (agent states, worlds, summaries,
+    feedback) are then one object each, however many states hold them, and the table itself
+    stays small: what a state holds keeps it alive, not the table. ``len`` counts every value
+    ever stored (for reasoning cycles: the cycles run)."""
+
+    __slots__ = ("limit", "new", "old", "stored")
+
+    def __init__(self, limit: int = SHARED_LIMIT) -> None:
+        self.limit = limit
+        self.new: dict[Any, Any] = {}
+        self.old: dict[Any, Any] = {}
+        self.stored = 0
+
+    def __len__(self) -> int:
+        return self.stored
+
+    def get(self, key: Any) -> Any:
+        got = self.new.get(key)
+        if got is None:
+            got = self.old.get(key)
+            if got is not None:
+                self.new[key] = got
+        return got
+
+    def put(self, key: Any, value: Any) -> Any:
+        if len(self.new) >= self.limit:
+            self.old = self.new
+            self.new = {}
+        self.new[key] = value
+        self.stored += 1
+        return value
+
+    def intern(self, value: Any) -> Any:
+        """The one object equal to ``value`` (``value`` itself the first time)."""
+        got = self.get(value)
+        return got if got is not None else self.put(value, value)
 
 
 class Successor:
@@ -88,11 +143,14 @@ class _Categories:
         self.functor_only = isinstance(base, PrioritySelection) and base.functor_only
         self.order = tuple(base.order) if isinstance(base, PrioritySelection) else DEFAULT_PRIORITY
         self.beliefs = agent.beliefs
-        names = [
-            n
-            for c in priority_order(agent.beliefs, self.order)
-            for n in category_names(agent.beliefs, c, self.functor_only)
-        ]
+        names = []
+        known = []  # the categories that name something, in priority order
+        for c in priority_order(agent.beliefs, self.order):
+            members = category_names(agent.beliefs, c, self.functor_only)
+            names.extend(members)
+            if members:
+                known.append(c)
+        self.known: tuple[str, ...] = tuple(known)
         self.by_functor = all(type(n) is str for n in names)
         self.cache: dict[tuple[object, ...], str | None] = {}
 
@@ -139,11 +197,24 @@ class AgentSystem:
         self.audit = _OptionAudit(chosen) if "options" in self.record else None
         self.selection: Selection = self.audit if self.audit is not None else chosen
         self.categories = _Categories(agent, selection)
+        # what the names in atoms may name: categories and plan labels (Names of atoms.py)
+        self.names: dict[str, tuple[str, ...]] = {
+            "category": self.categories.known,
+            "label": tuple(dict.fromkeys(p.label for p in agent.plans.plans if p.label)),
+            "plan": tuple(p.name for p in agent.plans.plans),  # labels, and p0, p1... as shown
+            "pattern": tuple(PATTERNS),  # for the message about a misspelt pattern
+        }
         self.start = State(normalise(agent), model.initial(), (), NOTHING)
-        # reasoning cycles already run: (agent, feedback, percepts) -> their results. States
+        # reasoning cycles recently run: (agent, feedback, percepts) -> their results. States
         # that differ only in the world's unseen parts share them.
-        self.memo: dict[tuple[object, ...], list[Any]] = {}
-        self.agents: dict[AgentState, AgentState] = {self.start.agent: self.start.agent}
+        self.memo = Shared()
+        # one object per distinct agent state, world, summary and feedback of recent states
+        self.agents = Shared()
+        self.agents.intern(self.start.agent)
+        self.parts = Shared()
+        self.stutter: list[Predicate] | None = None  # the atoms' tests, when reducing
+        self.cycles = 0  # reasoning cycles run
+        self.rounds = Shared(ROUNDS_LIMIT)  # successors of recent stutter states, when reducing
 
     # ---- the TransitionSystem protocol ------------------------------------------------------
 
@@ -151,7 +222,7 @@ class AgentSystem:
         return [self.start]
 
     def evaluator(self, atom: str) -> Predicate:
-        return evaluator(atom, self.record, self.model, self.categories.of)
+        return evaluator(atom, self.record, self.model, self.categories.of, self.names)
 
     def describe(self, state: State) -> str:
         a = state.agent
@@ -160,7 +231,73 @@ class AgentSystem:
 
     # ---- one round ------------------------------------------------------------------------
 
+    def compact(self) -> None:
+        """Keep fewer recent parts and cycles (for a fingerprint search, which stores no
+        states: the tables would then hold most of the memory)."""
+        for table in (self.memo, self.agents, self.parts, self.rounds):
+            table.limit = min(table.limit, COMPACT_LIMIT)
+
+    def reduce(self, atoms: Iterable[str]) -> None:
+        """Merge stutter steps from now on (see :meth:`successors`): steps that leave every
+        one of ``atoms`` as it was, execute no action and leave the world as it was."""
+        self.stutter = [self.evaluator(a) for a in sorted(set(atoms))]
+
     def successors(self, state: State) -> list[tuple[str, State]]:
+        """The states one round away; with :meth:`reduce`, a successor reached by a stutter
+        step (the same atoms, no action, the same world) is replaced by its own successors,
+        and so on: the search stores only the states where something the property can see
+        happens. Sound for LTL without X (stutter-invariant): every path of the unreduced
+        system has a path of the reduced one with the same atoms up to repetitions, and back.
+        A state without successors, or one met again on the way (a cycle of stutter steps),
+        is kept as it is, so finite and looping runs stay."""
+        if self.stutter is None:
+            return self.round(state)
+        out: dict[tuple[str, State], None] = {}
+        for label, t, _via in self._merged(state, None):
+            out[label, t] = None
+        return list(out)
+
+    def unreduced(self, before: State, after: State) -> list[tuple[str, State]]:
+        """The unreduced steps (label, state) of a reduced transition ``before`` -> ``after``
+        (one step when it merged nothing), for counterexamples."""
+        for _label, t, via in self._merged(before, after):
+            if t == after:
+                return via
+        raise ValueError("no reduced transition between the two states")
+
+    def _merged(
+        self, state: State, target: State | None
+    ) -> Iterator[tuple[str, State, list[tuple[str, State]]]]:
+        """The reduced transitions of ``state``: (label of the first step, state reached, the
+        steps taken when ``target`` is given, else [])."""
+        tests = self.stutter or []
+        mark = [test(state) for test in tests]
+        world = state.world
+        rounds = self.rounds
+        seen = {state}
+        stack = [(label, t, [(label, t)]) for label, t in reversed(self.round(state))]
+        while stack:
+            label, t, via = stack.pop()
+            if (
+                t.feedback
+                or not (t.world is world or t.world == world)
+                or t in seen
+                or [test(t) for test in tests] != mark
+            ):
+                yield label, t, via
+                continue
+            seen.add(t)
+            after = rounds.get(t)  # other states' expansions may pass through t too
+            if after is None:
+                after = rounds.put(t, self.round(t))
+            if not after:
+                yield label, t, via
+                continue
+            for lb, u in reversed(after):
+                stack.append((label, u, [*via, (lb, u)] if target is not None else via))
+
+    def round(self, state: State) -> list[tuple[str, State]]:
+        """The states one round away, unreduced."""
         out = []
         model = self.model
         name = self.name
@@ -171,7 +308,10 @@ class AgentSystem:
             results = memo.get(key)
             if results is None:
                 steps = self._reason(state, percepts)
-                results = memo[key] = [self._result(state, percepts, step) for step in steps]
+                results = memo.put(key, [self._result(state, percepts, step) for step in steps])
+                self.cycles += 1
+                if not self.cycles % COLLECT_EVERY:
+                    gc.collect(0)
             for result in results:
                 out.append(self._act(outcome, world, result))
         return out
@@ -204,7 +344,8 @@ class AgentSystem:
         label = f"env:{outcome}"
         if self.intentions_any and intention is not None:
             label += f" run:{intention}"
-        return label, State(agent, w, tuple(feedback), last)
+        intern = self.parts.intern
+        return label, State(agent, intern(w), intern(tuple(feedback)) if feedback else (), last)
 
     def _reason(self, state: State, percepts: Sequence[Struct]) -> list[Step]:
         if self.audit is not None:
@@ -217,13 +358,33 @@ class AgentSystem:
         """What a reasoning step leaves: the agent's new state, its actions and their ids, the
         last-step summary and the intention it ran."""
         aids = tuple(_action_id(step, a) for a in step.actions)
-        last = self._last(before, percepts, step) if self.record else NOTHING
+        last = self.parts.intern(self._last(before, percepts, step)) if self.record else NOTHING
         if not step.waiting:
             step.clock = 0  # as normalise() would
         agent = step.state()
         # one object per distinct agent state, so that comparing states is mostly `is`
-        agent = self.agents.setdefault(agent, agent)
+        got = self.agents.get(agent)
+        if got is None:
+            got = self.agents.put(agent, self._share(agent))
+        agent = got
         return agent, step.actions, aids, last, step.intention
+
+    def _share(self, agent: AgentState) -> AgentState:
+        """``agent`` with its beliefs, events and intentions the objects equal ones of other
+        states already are (states reached along different paths build equal parts anew)."""
+        intern = self.parts.intern
+        beliefs = intern(agent.beliefs)
+        events = intern(agent.events) if agent.events else ()
+        running = intern(agent.running) if agent.running else ()
+        pending = intern(agent.pending) if agent.pending else ()
+        if (
+            beliefs is agent.beliefs
+            and events is agent.events
+            and running is agent.running
+            and pending is agent.pending
+        ):
+            return agent
+        return agent.replace(beliefs=beliefs, events=events, running=running, pending=pending)
 
     def _last(self, before: State, percepts: Sequence[Struct], step: Step) -> LastStep:
         record = self.record
@@ -232,10 +393,10 @@ class AgentSystem:
         category = None
         if "category" in record and plan is not None and step.event is not None:
             category = cat(step.event.trigger)
-        began: frozenset[str] = frozenset()
+        began = NO_NAMES
         if "began" in record:
             began = self._began(before.agent, step)
-        acted: frozenset[str] = frozenset()
+        acted = NO_NAMES
         if "acted" in record and step.actions:
             found = set()
             for action in step.actions:
