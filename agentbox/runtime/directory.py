@@ -10,6 +10,8 @@ text (``initiator`` and ``"initiator"`` are the same service), as in Jason's dir
 
 from __future__ import annotations
 
+from typing import Any
+
 from agentbox.lang.ast import String, Struct, atom
 from agentbox.semantics.state import Message
 
@@ -24,6 +26,8 @@ class Directory:
         self.subscribers: list[tuple[str, str]] = []
         self.outbox: list[Message] = []
         self._sent = 0
+        # what creates and kills agents (.create_agent, .kill_agent): the runner's, if any
+        self.platform: Any = None
 
     def register(self, agent: str, service: str) -> None:
         offered = self.services.setdefault(agent, [])

@@ -12,7 +12,9 @@ from agentbox.semantics.stdlib import intentions as _intentions  # noqa: F401
 from agentbox.semantics.stdlib import io as _io  # noqa: F401
 from agentbox.semantics.stdlib import kqml as _kqml  # noqa: F401
 from agentbox.semantics.stdlib import lists as _lists  # noqa: F401
+from agentbox.semantics.stdlib import namespaces as _namespaces  # noqa: F401
 from agentbox.semantics.stdlib import plans as _plans  # noqa: F401
+from agentbox.semantics.stdlib import platform as _platform  # noqa: F401
 from agentbox.semantics.stdlib import queries as _queries  # noqa: F401
 from agentbox.semantics.stdlib import search as _search  # noqa: F401
 from agentbox.semantics.stdlib import strings as _strings  # noqa: F401

@@ -14,6 +14,7 @@ from agentbox.lang.ast import (
     CodeTerm,
     ListTerm,
     Number,
+    Plan,
     String,
     Struct,
     Term,
@@ -23,11 +24,13 @@ from agentbox.lang.ast import (
     Var,
     atom,
 )
+from agentbox.lang.order import sorted_annots
 from agentbox.lang.printer import format_term, jason_text
 from agentbox.semantics.calls import Call
 from agentbox.semantics.code import code_terms
 from agentbox.semantics.errors import IA_FAILED, INTERNAL_ACTION, WRONG_ARGUMENTS, ReasoningError
 from agentbox.semantics.failure import generate_goal_deletion
+from agentbox.semantics.goal_states import goal_finished, goal_state
 from agentbox.semantics.kernel import advance, clr_int
 from agentbox.semantics.logic import Query, solve_first
 from agentbox.semantics.registry import body_action, internal_action
@@ -42,6 +45,7 @@ from agentbox.semantics.terms import (
     substitute_code,
     unify,
 )
+from agentbox.semantics.timers import TIMER
 
 __all__ = ["drop_desire", "drop_intentions_with"]
 
@@ -244,6 +248,8 @@ def succeed_goal(call: Call) -> bool:
         """``i`` with its caller past ``!G`` (None: nothing is left of it)."""
         k = _goal_index(i, goal, q)
         assert k is not None
+        done = i.ims[k]
+        goal_finished(step, done.trigger, "achieved", done.subst)
         ims = i.ims[:k]
         if not ims:
             return None
@@ -255,11 +261,14 @@ def succeed_goal(call: Call) -> bool:
 
     resumed: list[Intention | None] = []
     events: list[Event] = []
-    for e in step.events:
+    original = step.events
+    step.events = ()  # gets the meta events ^!G[state(achieved)] made meanwhile
+    for e in original:
         ei = e.intention
         if ei is not None and _goal_index(ei, goal, q) is not None:
             resumed.append(succeeded(ei))
         elif _event_is_goal(e, goal, q):
+            goal_finished(step, e.trigger, "achieved")
             if ei is not None:
                 resumed.append(past_event(ei))
         else:
@@ -282,7 +291,7 @@ def succeed_goal(call: Call) -> bool:
             resumed.append(past_event(w.intention))
         else:
             waiting.append(w)
-    step.events = tuple(events)
+    step.events = (*step.events, *events)
     step.running = tuple(i for i in (*running, *resumed) if i is not None)
     step.pending = tuple(pending)
     step.waiting = tuple(waiting)
@@ -292,6 +301,9 @@ def succeed_goal(call: Call) -> bool:
             step.running += (r,)
         call.done = True
     return True
+
+
+_DROP_BY_FAIL_GOAL = atom("drop_by_fail_goal")
 
 
 @body_action(".fail_goal")
@@ -327,7 +339,11 @@ def fail_goal(call: Call) -> bool:
     for e in events:
         if e.intention is not None and failed(e.intention):
             continue
-        kept.append(failure_event(e) if _event_is_goal(e, goal, q) else e)
+        if _event_is_goal(e, goal, q):
+            goal_state(step, e.trigger, "failed", _DROP_BY_FAIL_GOAL)
+            kept.append(failure_event(e))
+        else:
+            kept.append(e)
     step.events = (*kept, *step.events)
     step.running = tuple(i for i in step.running if not failed(i))
     if _goal_index(call.intention, goal, q) is not None:
@@ -393,6 +409,8 @@ def wait(call: Call) -> bool:
     if type(first) is Number:
         ms = int(first.value)
         call.suspend("wait", call.clock + max(ms, 0))
+        if call.im is not None:  # ^!g[state(waiting)] (Jason's intentionWaiting)
+            goal_state(call.step, call.im.trigger, "waiting", None, call.im.subst)
         return True
     until = call.clock + timeout if timeout else 0
     event = first.as_trigger() if type(first) is CodeTerm else None
@@ -444,13 +462,30 @@ def suspend(call: Call) -> bool:
         ei = e.intention
         if ei is not None and (_event_is_goal(e, goal, q) or _goal_index(ei, goal, q) is not None):
             waiting.append(Waiting(ei, "suspended", 0, e))
+        elif ei is None and _event_is_goal(e, goal, q):  # !!G not yet handled: it waits too
+            waiting.append(Waiting(TIMER, "suspended", 0, e))
         else:
             events.append(e)
     step.events = tuple(events)
+    for w in waiting:
+        if w.intention is TIMER and type(w.key) is Event and w.key.trigger.is_goal:
+            goal_state(step, w.key.trigger, "suspended")
     step.waiting = tuple(waiting)
+    for w in waiting:  # ^!g[state(suspended)] for the goal in each intention set aside
+        if w.reason == "suspended" and (w.key is goal or type(w.key) is Waiting):
+            _goal_state_of(step, w.intention, goal, "suspended")
     if _goal_index(call.intention, goal, q) is not None:
+        _goal_state_of(step, call.intention, goal, "suspended")
         call.suspend("suspended", 0, None)  # resumed past this .suspend
     return True
+
+
+def _goal_state_of(step: Step, i: Intention, goal: Term, state: str) -> None:
+    """The meta event of ``state`` for the intended means of ``goal`` in ``i``."""
+    k = _goal_index(i, goal, step.query)
+    if k is not None:
+        im = i.ims[k]
+        goal_state(step, im.trigger, state, None, im.subst)
 
 
 @body_action(".resume")
@@ -471,6 +506,10 @@ def resume(call: Call) -> bool:
             continue
         i = w.intention
         key = w.key
+        if i is TIMER and e is not None:  # a suspended !!G event
+            goal_state(step, e.trigger, "resumed")
+        else:
+            _goal_state_of(step, i, goal, "resumed")
         if key is None:  # suspended at its own .suspend: it goes on past it
             step.running += (i.replace_top(advance(i.top)),)
         elif e is not None:
@@ -493,7 +532,7 @@ def _all_intentions(step: Step) -> list[Intention]:
     live = [step.selected] if step.selected is not None else []
     live.extend(e.intention for e in step.events if e.intention is not None)
     live.extend(p.intention for p in step.pending)
-    live.extend(w.intention for w in step.waiting)
+    live.extend(w.intention for w in step.waiting if w.intention is not TIMER)
     live.extend(step.running)
     event_i = step.event.intention if step.event is not None else None
     if event_i is not None:  # its current version, if it already has the plan for the event
@@ -523,6 +562,8 @@ def desire(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     events = list(step.events)
     if step.event is not None:
         events.insert(0, step.event)
+    # and the events set aside by .suspend (Jason's pending events)
+    events.extend(w.key for w in step.waiting if w.intention is TIMER and type(w.key) is Event)
     for e in events:
         t = e.trigger
         if t.type is TriggerType.ACHIEVE and t.is_addition:
@@ -602,12 +643,27 @@ def _im_term(im: IM, q: Query) -> Term:
     return Struct(
         "im",
         (
-            atom(im.plan.name),
+            im_label(im.plan.name, im.plan.plan),
             substitute_code(trigger, _anonymous_names(code_terms(trigger))),
             substitute_code(body, _anonymous_names(code_terms(body))),
             ListTerm(bindings),
         ),
     )
+
+
+def im_label(name: str, plan: Plan) -> Struct:
+    """A plan's label as Jason's ``.intention`` shows it: its annotations and where the plan is
+    written, ``code_src("file")`` and ``code_line(N)`` (``IntendedMeans.getAsTerm``,
+    ``Literal.addSourceInfoAsAnnots``; ``no_code`` when unknown)."""
+    annots = list(plan.annots)
+    loc = plan.loc
+    if not any(type(a) is Struct and a.functor == "code_src" for a in annots):
+        src: Term = String(loc.file) if loc is not None and loc.file else atom("no_code")
+        annots.append(Struct("code_src", (src,)))
+    if not any(type(a) is Struct and a.functor == "code_line" for a in annots):
+        line: Term = Number(loc.line) if loc is not None else atom("no_code")
+        annots.append(Struct("code_line", (line,)))
+    return Struct(name, (), sorted_annots(annots))
 
 
 def _anonymous_names(terms: Iterable[Term]) -> dict[str, Term]:

@@ -10,6 +10,8 @@ away and removes the plan when it has no source left.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+
 from agentbox.lang.ast import (
     CodeTerm,
     Goal,
@@ -31,13 +33,14 @@ from agentbox.lang.parser import parse_plan, parse_program, parse_term
 from agentbox.lang.printer import format_term, jason_text
 from agentbox.semantics.beliefs import SOURCE_SELF, has_source
 from agentbox.semantics.calls import Call
+from agentbox.semantics.code import code_terms
 from agentbox.semantics.errors import INTERNAL_ACTION, ReasoningError
 from agentbox.semantics.messages import trigger_in
 from agentbox.semantics.program import PlanLibrary, add_clauses, labelled_plan
 from agentbox.semantics.registry import body_action
 from agentbox.semantics.state import Event
 from agentbox.semantics.stdlib.terms import check_arity, wrong_argument
-from agentbox.semantics.terms import FRESH, free_vars, substitute, unify
+from agentbox.semantics.terms import FRESH, Subst, free_vars, substitute, substitute_code, unify
 
 __all__ = ["sources"]
 
@@ -171,6 +174,32 @@ def remove_plan(call: Call) -> bool:
     return True
 
 
+def plan_term_apart(plan: Plan, k: int, label: str) -> CodeTerm:
+    """The plan as a plan term, labelled ``label`` (the name the library gives it), its
+    variables anonymous as Jason's ``relevant_plans`` and ``plan_label`` make them
+    (``makeVarsAnnon``: ``X`` shows as ``_0X``, ``k`` the plan's number), so that ``P`` given
+    the plan ``+!g(P) <- ...`` is not bound to a term containing ``P`` itself. They stay
+    variables that occur in several places (a plan added back with ``.add_plan`` works)."""
+    if plan.label is None:
+        plan = Plan(
+            plan.trigger,
+            plan.context,
+            plan.body,
+            label,
+            plan.annots,
+            plan.goal_condition,
+            plan.subplans,
+            plan.loc,
+        )
+    code = CodeTerm(plan)
+    names: list[str] = []
+    for t in code_terms(code):
+        free_vars(t, None, names)
+    if not names:
+        return code
+    return substitute_code(code, {n: Var(f"{FRESH}{k}{n.lstrip('_#')}") for n in names})
+
+
 @body_action(".relevant_plans")
 def relevant_plans(call: Call) -> bool:
     """``.relevant_plans({+!g}, L)`` (or ``.relevant_plans("+!g", L)``): ``L`` is the list of
@@ -194,7 +223,9 @@ def relevant_plans(call: Call) -> bool:
         for p in call.step.plans.candidates(trig.op, trig.type, lit)
         if unify(p.literal, lit, {}, call.query) is not None
     ]
-    ok = call.bind(1, ListTerm(tuple(CodeTerm(p.plan) for p in found)))
+    ok = call.bind(
+        1, ListTerm(tuple(plan_term_apart(p.plan, k, p.name) for k, p in enumerate(found)))
+    )
     if ok and len(args) > 2:
         labels = tuple(Struct(c.name, (), c.plan.annots) for c in found)
         ok = call.bind(2, ListTerm(labels))
@@ -202,17 +233,38 @@ def relevant_plans(call: Call) -> bool:
 
 
 @body_action(".plan_label")
-def plan_label(call: Call) -> bool:
-    """``.plan_label(P, L)``: ``P`` is the plan (as a plan term, its sources included) labelled
-    ``L``; false when there is none."""
+def plan_label(call: Call) -> bool | Iterator[Subst]:
+    """``.plan_label(P, L)``: ``P`` is the plan (as a plan term, its sources included, its
+    variables anonymous) labelled ``L``; false when there is none. With ``P`` a plan term and
+    ``L`` free, ``L`` is its label (with its annotations); with both free or both given, each
+    plan whose label and plan term unify with them (jason/stdlib/plan_label.java)."""
     check_arity(".plan_label", call.args, 2)
-    label = call.args[1]
-    if type(label) is not Struct:
-        return False  # jason/stdlib/plan_label.java looks the term's text up: no plan
-    p = call.step.plans.by_label(label.functor)
-    if p is None:
-        return False
-    return call.bind(0, CodeTerm(p.plan))
+    plan_t, label = call.args
+    if type(plan_t) is Var and type(label) is not Var:
+        if type(label) is not Struct:
+            return False  # jason/stdlib/plan_label.java looks the term's text up: no plan
+        p = call.step.plans.by_label(label.functor)
+        if p is None:
+            return False
+        return call.bind(0, plan_term_apart(p.plan, 0, p.name))
+    if type(label) is Var and type(plan_t) is CodeTerm:
+        code = plan_t.code
+        if not isinstance(code, Plan) or code.label is None:
+            return False
+        name = code.label
+        given: Term = name if isinstance(name, Var) else Struct(name, (), code.annots)
+        return call.bind(1, given)
+    return _plans_labelled(call)
+
+
+def _plans_labelled(call: Call) -> Iterator[Subst]:
+    q = call.query
+    for k, c in enumerate(call.step.plans.plans):
+        s1 = unify(call.raw[1], Struct(c.name, (), c.plan.annots), call.subst, q)
+        if s1 is not None:
+            s1 = unify(call.raw[0], plan_term_apart(c.plan, k, c.name), s1, q)
+            if s1 is not None:
+                yield s1
 
 
 @body_action(".abolish")

@@ -385,11 +385,13 @@ def test_untell_how_removes_the_plan_with_that_label() -> None:
 
 
 def test_ask_how_binds_the_relevant_plans() -> None:
+    """The plans come with their variables anonymous (relevant_plans.java: makeVarsAnnon; Jason
+    shows them as ``_33X``; updated from ``X`` for issue 21)."""
     s = System(
         ("a", "!g. +!g <- .send(b, askHow, {+!h(_)}, P); .print(P)."),
         ("b", "@k +!h(X) <- .print(X). +!z <- true."),
     )
-    assert s.out == ["[a] [{ @k +!h(X) <- .print(X) }]"]
+    assert s.out == ["[a] [{ @k +!h(_0X) <- .print(_0X) }]"]
     assert len(s.agents["a"].plans) == 1  # a synchronous answer adds no plan
 
 

@@ -139,8 +139,10 @@ class TestRelevantPlans:
     program = "@a[atomic] +!h(X) <- .print(a).\n@b +!h(1) <- .print(b).\n+!i <- true.\n"
 
     def test_lists_the_plans_whose_trigger_unifies_and_their_labels(self) -> None:
+        """Variables anonymous, as relevant_plans.java's makeVarsAnnon (``X`` as ``_0X``;
+        updated for issue 21)."""
         assert prints(".relevant_plans({+!h(2)}, L, N); .print(L); .print(N)", self.program) == [
-            '[{ @a[atomic,source(self),url("test.asl")] +!h(X) <- .print(a) }]',
+            '[{ @a[atomic,source(self),url("test.asl")] +!h(_0X) <- .print(a) }]',
             '[a[atomic,source(self),url("test.asl")]]',
         ]
         assert prints(".relevant_plans({+!h(_)}, _, N); .print(N)", self.program) == [
