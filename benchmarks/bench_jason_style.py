@@ -10,7 +10,8 @@ The five programs of ``benchmarks/jason_style/`` have the shape of Jason's own b
 - ``search``: breadth-first search by a recursive rule and by recursive plans (``.findall``,
   ``.concat``) to the goal 17, 10 times each;
 - ``ring``: a token passed 50,000 times round a ring of 500 agents (a ``.mas2j``, ``#500``);
-- ``beliefs``: 4,000 beliefs added, then each tested in a plan's context.
+- ``beliefs``: 4,000 beliefs added, then each tested in a plan's context;
+- ``deep``: plan recursion 100,000 deep not in tail position (no Jason figure: not measured).
 
 Each is run ``--runs`` times (default 3) with ``agentbox run --stats`` in a subprocess; printed
 are the medians of the wall and CPU seconds (the child's user + system time), the reasoning
@@ -19,16 +20,23 @@ setting (issue 13: medians of paired runs on a quiet 2-core machine, JVM start-u
 with the ratios (wall/J and cpu/J: below 1, agentbox is faster). Each program prints one final
 line; a different one is reported as WRONG (nothing else is asserted, and a failing program
 does not stop the others).
+
+``--bytecode-cache``: the children compile agentbox's modules once into a private cache
+(``PYTHONPYCACHEPREFIX`` in a temporary folder, after one warm-up run) even where the
+environment sets ``PYTHONDONTWRITEBYTECODE``, as an installed package has its ``.pyc`` files;
+without it, such an environment recompiles every module at each start (about 0.15 s more).
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import re
 import resource
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -42,7 +50,7 @@ class Program:
     name: str
     target: str  # relative to HERE
     last_line: str  # what the run must print last
-    jason: float  # Jason 3.3, seconds end to end (issue 13)
+    jason: float | None  # Jason 3.3, seconds end to end (issue 13); None: not measured
 
 
 PROGRAMS = [
@@ -56,6 +64,7 @@ PROGRAMS = [
     ),
     Program("ring", "ring.mas2j", "[node1] token passed 50000 times", 1.84),
     Program("beliefs", "beliefs.asl", "[beliefs] 4000 beliefs added and found", 2.07),
+    Program("deep", "deep.asl", "[deep] recursed 100000 deep", None),
 ]
 
 
@@ -76,11 +85,11 @@ def agentbox_command() -> list[str]:
     return [sys.executable, "-m", "agentbox.cli"]
 
 
-def run_once(program: Program) -> Run:
+def run_once(program: Program, env: dict[str, str] | None = None) -> Run:
     command = [*agentbox_command(), "run", "--stats", program.target]
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
-    done = subprocess.run(command, capture_output=True, text=True, cwd=HERE, check=False)
+    done = subprocess.run(command, capture_output=True, text=True, cwd=HERE, check=False, env=env)
     wall = time.perf_counter() - start
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
@@ -101,16 +110,30 @@ def run_once(program: Program) -> Run:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--runs", type=int, default=3, help="runs per program (median)")
+    parser.add_argument(
+        "--bytecode-cache",
+        action="store_true",
+        help="let the children keep compiled modules (in a temporary folder)",
+    )
     parser.add_argument("names", nargs="*", help="only these programs")
     args = parser.parse_args()
     chosen = [p for p in PROGRAMS if not args.names or p.name in args.names]
-    print(f"agentbox run, end to end, median of {args.runs} ({' '.join(agentbox_command())})")
+    env: dict[str, str] | None = None
+    if args.bytecode_cache:
+        env = dict(os.environ)
+        env.pop("PYTHONDONTWRITEBYTECODE", None)
+        env["PYTHONPYCACHEPREFIX"] = tempfile.mkdtemp(prefix="agentbox-bench-pyc-")
+        run_once(PROGRAMS[0], env)  # the warm-up run that compiles the modules
+    cache = ", bytecode cached" if args.bytecode_cache else ""
+    print(
+        f"agentbox run, end to end, median of {args.runs}{cache} ({' '.join(agentbox_command())})"
+    )
     print(
         f"{'program':<9} {'wall s':>8} {'cpu s':>8} {'cycles':>9} {'rounds':>8} "
         f"{'cycles/s':>10} {'Jason s':>8} {'wall/J':>7} {'cpu/J':>6}  check"
     )
     for p in chosen:
-        runs = [run_once(p) for _ in range(args.runs)]
+        runs = [run_once(p, env) for _ in range(args.runs)]
         wall = statistics.median(r.wall for r in runs)
         cpu = statistics.median(r.cpu for r in runs)
         cycles = runs[-1].cycles
@@ -118,10 +141,13 @@ def main() -> None:
         rate = f"{cycles / cpu:,.0f}" if cycles and cpu > 0 else "-"
         problems = [r.problem for r in runs if r.problem]
         check = "ok" if not problems else f"WRONG: {problems[0]}"
+        if p.jason is None:
+            jason = f"{'-':>8} {'-':>7} {'-':>6}"
+        else:
+            jason = f"{p.jason:8.2f} {wall / p.jason:7.2f} {cpu / p.jason:6.2f}"
         print(
             f"{p.name:<9} {wall:8.2f} {cpu:8.2f} {cycles if cycles is not None else '-':>9} "
-            f"{rounds if rounds is not None else '-':>8} {rate:>10} {p.jason:8.2f} "
-            f"{wall / p.jason:7.2f} {cpu / p.jason:6.2f}  {check}",
+            f"{rounds if rounds is not None else '-':>8} {rate:>10} {jason}  {check}",
             flush=True,
         )
 

@@ -21,7 +21,7 @@ from typing import Any
 from agentbox.lang.ast import Plan, Rule, Struct, Trigger, TriggerOp, TriggerType
 from agentbox.lang.parser import parse_file, parse_literal, parse_program
 from agentbox.semantics.beliefs import SOURCE_SELF, BeliefBase, has_source
-from agentbox.semantics.cycle import can_sleep, reason
+from agentbox.semantics.cycle import can_sleep, reason, reason_timed
 from agentbox.semantics.literals import event_literal
 from agentbox.semantics.loader import load_agent
 from agentbox.semantics.program import AgentConfig
@@ -107,14 +107,22 @@ class Agent:
         feedback: Sequence[tuple[int, bool, str]] = (),
         *,
         jump_clock: bool = True,
+        times: list[float] | None = None,
+        at: int | None = None,
     ) -> Step:
         """Run one reasoning cycle and return the working step, whose record fields
         (``outputs``, ``actions``, ``failures``, ``sent``...) say what it did — for runners that
         do not need a :class:`Transition` object every cycle. ``jump_clock=False`` for a
-        runner that keeps the agent's clock itself (see ``reason``)."""
+        runner that keeps the agent's clock itself (see ``reason``); ``times``: the profile's
+        three sums (cycle.reason_timed); ``at``: the time (ms) of the cycle, for a runner that
+        keeps the time (the agent's clock is set a tick before: the cycle adds its tick)."""
         step = self._step
+        if at is not None:
+            step.clock = at - step.config.tick
         step.next_cycle(tuple(feedback) if feedback else ())
-        if jump_clock:  # the default, not passed: this is the hot path of long runs
+        if times is not None:  # profiled: seconds sensing, deliberating, acting added
+            reason_timed(step, self.selection, percepts, messages, times, jump_clock=jump_clock)
+        elif jump_clock:  # the default, not passed: this is the hot path of long runs
             reason(step, self.selection, percepts, messages)
         else:
             reason(step, self.selection, percepts, messages, jump_clock=False)
@@ -166,6 +174,22 @@ class Agent:
         feedback, and no intention waiting for a condition (tested at every cycle)."""
         s = self._step
         if s.events or s.running or s.pending or s.mailbox or s.feedback:
+            return False
+        return all(w.reason != "condition" for w in s.waiting)
+
+    @property
+    def dormant(self) -> bool:
+        """As ``asleep``, but its actions may be pending: nothing can happen in the agent
+        until something arrives (their results included) — what the asynchronous runner,
+        whose results come from another thread, waits for. An ``[atomic]`` intention waiting
+        for its action's result lets nothing else run (Jason's canSleep and applySelInt,
+        TransitionSystem.java: isAtomicIntentionSuspended)."""
+        s = self._step
+        if s.mailbox or s.feedback:
+            return False
+        if any(p.intention.atomic for p in s.pending):
+            return True
+        if s.events or s.running:
             return False
         return all(w.reason != "condition" for w in s.waiting)
 

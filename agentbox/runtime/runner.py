@@ -29,20 +29,24 @@ deadline instead of jumping.
 Asynchronous: the environment runs in its own thread at its own rate and publishes, each time,
 a snapshot of every agent's percepts; agents take the latest snapshot at the start of each
 cycle (all of one snapshot, never part of one) and queue their actions back to the
-environment's thread, which executes them and returns the results — the decoupling of the
-paper's SAVI ROS BDI node.
+environment's thread, which executes them and returns the results after the snapshot that
+follows them — the decoupling of the paper's SAVI ROS BDI node. An environment may bring
+messages from outside (``messages()``, read each round) and take those to agents not in the
+system (``send_remote(message)``): agentbox.ros does, over ROS topics.
 
 Both run the same reasoning cycle as the checker.
 """
 
 from __future__ import annotations
 
+import gc
 import heapq
 import sys
 import threading
 import time
 from collections import defaultdict
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Any, TextIO
 
@@ -51,12 +55,14 @@ from agentbox.lang.printer import format_term, print_trigger
 from agentbox.runtime.agent import Agent
 from agentbox.runtime.directory import Directory
 from agentbox.runtime.environment import Environment, EnvironmentError, NoEnvironment
+from agentbox.runtime.profile import Profile
 from agentbox.runtime.trace import step_record
+from agentbox.semantics.cycle import can_sleep
 from agentbox.semantics.perception import perceives_change
 from agentbox.semantics.state import Message
 from agentbox.semantics.step import Step, Transition
 
-__all__ = ["RunOptions", "RunResult", "Runner"]
+__all__ = ["GC_FIRST_GENERATION", "RunOptions", "RunResult", "Runner", "roomy_gc"]
 
 
 @dataclass
@@ -72,6 +78,7 @@ class RunOptions:
     period: float = 0.01  # seconds between environment updates when asynchronous
     trace: list[dict[str, Any]] | None = None  # steps are appended here when given
     trace_minds: bool = True
+    profile: Profile | None = None  # the reasoning profile, filled when given (--profile)
 
 
 @dataclass
@@ -89,6 +96,27 @@ class RunResult:
 
 
 Observer = Callable[[Agent, Transition], None]
+
+#: the first generation of Python's cyclic garbage collector while agents run (CPython's
+#: default is 700 objects)
+GC_FIRST_GENERATION = 10_000
+
+
+@contextmanager
+def roomy_gc() -> Iterator[None]:
+    """A larger first generation for the cyclic garbage collector while agents run, restored
+    afterwards. The engine makes many small objects that live long (terms, intended means)
+    and few reference cycles; with the default, each 700 new ones start a collection, which
+    also walks the younger survivors — a deep intention's 100,000 frames made a quarter of the
+    run collections that found nothing (the checker, whose states live on, suspends the
+    collector instead: checker.monitor). Cycles are still collected, only less often."""
+    old = gc.get_threshold()
+    if 0 < old[0] < GC_FIRST_GENERATION:
+        gc.set_threshold(GC_FIRST_GENERATION, *old[1:])
+    try:
+        yield
+    finally:
+        gc.set_threshold(*old)
 
 
 class Runner:
@@ -149,13 +177,16 @@ class Runner:
         env = self.env
         if not getattr(env, "perceivable", True):
             return None
-        got = self._env("percepts", env.percepts, agent.name)
-        percepts = list(got)
+        return self._checked_percepts(agent.name)
+
+    def _checked_percepts(self, name: str) -> list[Struct]:
+        """``name``'s percepts, refused with a one-line error unless each is a ground literal."""
+        percepts = list(self._env("percepts", self.env.percepts, name))
         for p in percepts:
             if not isinstance(p, Struct) or not p.ground:
                 shown = format_term(p) if isinstance(p, Term) else repr(p)
                 raise EnvironmentError(
-                    f"the environment gave {agent.name} a percept that is not a ground literal: {shown}"
+                    f"the environment gave {name} a percept that is not a ground literal: {shown}"
                 )
         return percepts
 
@@ -166,13 +197,19 @@ class Runner:
 
     def _cycle(self, agent: Agent, percepts: list[Struct] | None) -> Step:
         options = self.options
-        agent.clock = self.clock - agent.config.tick  # the cycle adds its tick
-        messages = self.inbox.pop(agent.name, ()) if self.inbox else ()
-        feedback = self.feedback.pop(agent.name, ()) if self.feedback else ()
+        name = agent.name
+        messages = self.inbox.pop(name, ()) if self.inbox else ()
+        feedback = self.feedback.pop(name, ()) if self.feedback else ()
         tracing = options.trace is not None
         before = set(agent.belief_base.percepts()) if tracing else None
-        step = agent.advance(percepts, messages, feedback, jump_clock=False)
-        name = agent.name
+        profile = options.profile
+        if profile is None:  # the agent's clock is the round's (its cycle adds its tick)
+            step = agent.advance(percepts, messages, feedback, jump_clock=False, at=self.clock)
+        else:
+            times = profile.times(name)
+            step = agent.advance(
+                percepts, messages, feedback, jump_clock=False, times=times, at=self.clock
+            )
         if step.outputs:
             write = self.out.write
             for line in step.outputs:
@@ -251,13 +288,17 @@ class Runner:
         this round, the sender itself and the agents before it in the next."""
         if m.receiver == "*":
             for a in self.agents:
-                if a.name != sender.name:
+                if a.name != sender.name and self.by_name.get(a.name) is a:
                     self.inbox[a.name].append(
                         Message(m.sender, a.name, m.ilf, m.content, m.msg_id, m.in_reply_to)
                     )
                     self._wake(a.name)
             return
         if m.receiver not in self.by_name:  # .send checks first; an agent may not know them
+            remote = getattr(self.env, "send_remote", None)
+            if remote is not None:  # an environment that reaches other systems (ROS's outbox)
+                self._env("send_remote", remote, m)
+                return
             self.err.write(f"[{sender.name}] .send: there is no agent called {m.receiver}\n")
             return
         self.inbox[m.receiver].append(m)
@@ -324,21 +365,53 @@ class Runner:
             if deadline is not None and deadline > self.clock:
                 self.clock = deadline
 
+    # ---- agents joining and leaving (.create_agent, .kill_agent) ---------------------------
+
+    def add_agent(self, agent: Agent) -> None:
+        """A new agent joins the running system: it is known to the others and runs from this
+        round on (after those already in it)."""
+        self.agents.append(agent)
+        self.by_name[agent.name] = agent
+        self._index[agent.name] = len(self.agents) - 1
+        agent.use_directory(self.directory)
+        agent.clock = self.clock
+        self._introduce()
+        self._wake(agent.name)
+
+    def remove_agent(self, name: str) -> bool:
+        """The agent ``name`` leaves the system (False: there is none): it runs no more and
+        messages to it are not delivered. (Its place in the round stays, empty, so the
+        others keep their order.)"""
+        agent = self.by_name.pop(name, None)
+        if agent is None:
+            return False
+        self._index.pop(name, None)
+        i = self.agents.index(agent)
+        self.agents[i] = Agent.from_source("", name)  # an agent with nothing to do, ever
+        self._introduce()
+        return True
+
+    def _introduce(self) -> None:
+        names = frozenset(self.by_name)
+        for a in self.agents:
+            a.set_agents(names)
+
     # ---- synchronous -----------------------------------------------------------------------
 
     def run(self) -> RunResult:
         """Run to the end (synchronously, or asynchronously when the options say so)."""
-        if self.options.asynchronous:
-            return self._run_async()
-        env = self.env
-        reset = getattr(env, "reset", None)
-        try:
-            if reset is not None:
-                self._env("reset", reset, self.options.seed)
-            self._start = time.monotonic()
-            return self._run_sync()
-        except EnvironmentError as e:
-            return RunResult(0, "environment-error", self.errors, [str(e)])
+        with roomy_gc():
+            if self.options.asynchronous:
+                return self._run_async()
+            env = self.env
+            reset = getattr(env, "reset", None)
+            try:
+                if reset is not None:
+                    self._env("reset", reset, self.options.seed)
+                self._start = time.monotonic()
+                return self._run_sync()
+            except EnvironmentError as e:
+                return RunResult(0, "environment-error", self.errors, [str(e)])
 
     def _run_sync(self) -> RunResult:
         env = self.env
@@ -350,33 +423,55 @@ class Runner:
         limit = self.options.max_cycles
         agents = self.agents
         everyone = list(range(len(agents)))
+        realtime = self.options.realtime
+        profile = self.options.profile
+        tick = self._tick
+        heappop = heapq.heappop
         self._next = set(everyone)  # at first, every agent runs
         alarms: list[tuple[int, int]] = []  # (deadline, index) of agents asleep until then
+        spare: set[int] = set()  # two sets of awake agents, last round's and this one's, reused
         rounds = 0
         while True:
             if limit is not None and rounds >= limit:
                 return RunResult(rounds, "max-cycles", self.errors)
             if update is not None:
                 self._env("update", update)
-            self._advance_clock(perceivable)
+            if self._restless and not realtime:  # not quiet: the clock just ticks
+                self.clock += tick
+            else:
+                self._advance_clock(perceivable)
             clock = self.clock
             while alarms and alarms[0][0] <= clock:
                 self._next.add(heapq.heappop(alarms)[1])
             # with percepts, every agent perceives (and runs if they change its beliefs)
-            todo = self._todo = list(everyone) if perceivable else sorted(self._next)
-            self._next = set()
-            awake, self._awake = self._awake, set()  # those not asleep after their last cycle
+            following = self._next
+            if perceivable:
+                if len(everyone) != len(agents):  # agents were created
+                    everyone = list(range(len(agents)))
+                todo = self._todo = list(everyone)
+            elif len(following) == 1:
+                todo = self._todo = list(following)
+            else:
+                todo = self._todo = sorted(following)
+            following.clear()  # (the same set, reused) next round's visits, from this round's
+            awake = self._awake  # those not asleep after their last cycle
+            self._awake = now_awake = spare
             stop = False
             busy = False
             restless = False
             last = -1
             while todo:
-                i = heapq.heappop(todo)
+                i = heappop(todo)
                 if i == last:  # woken twice
                     continue
                 last = i
                 agent = agents[i]
-                percepts = self._percepts(agent) if perceivable else None
+                if profile is not None:
+                    t0 = time.perf_counter()
+                    percepts = self._percepts(agent) if perceivable else None
+                    profile.add(agent.name, 0, time.perf_counter() - t0)
+                else:
+                    percepts = self._percepts(agent) if perceivable else None
                 if i not in awake and not self._due(agent, percepts):
                     if not perceivable:
                         self._sleep(i, alarms)
@@ -386,6 +481,7 @@ class Runner:
                 self._current = None
                 if step.actions:
                     fb = self.feedback[agent.name]
+                    t0 = time.perf_counter()
                     for a in step.actions:
                         ok = self._execute(agent, a)
                         fb.append(
@@ -395,18 +491,24 @@ class Runner:
                                 "" if ok else "the environment failed the action",
                             )
                         )
+                    if profile is not None:
+                        profile.add(agent.name, 2, time.perf_counter() - t0)
                 stop = stop or step.stopped
                 busy = busy or bool(step.events or step.running or step.mailbox)
-                if not agent.asleep:  # (an agent asleep can sleep)
-                    restless = restless or not agent.can_sleep
-                    self._awake.add(i)
-                    self._next.add(i)
+                if step.events or step.running or not agent.asleep:  # (asleep: can sleep)
+                    if not restless:  # (the agent's own step; no .wait: it cannot sleep)
+                        restless = not step.waiting or not can_sleep(step)
+                    now_awake.add(i)
+                    following.add(i)
                 elif agent.name in self.feedback or agent.name in self.inbox:
-                    self._next.add(i)
+                    following.add(i)
                 elif not perceivable:
                     self._sleep(i, alarms)
+            awake.clear()
+            spare = awake
             self._restless = restless
-            self._post()
+            if self._outbox:
+                self._post()
             rounds += 1
             if stop:
                 return RunResult(rounds, "stopMAS", self.errors)
@@ -447,6 +549,20 @@ class Runner:
 
     # ---- asynchronous ----------------------------------------------------------------------
 
+    def _dormant(self, agent: Agent, percepts: tuple[Struct, ...] | None, seen: object) -> bool:
+        """The asynchronous runner need not give ``agent`` a cycle: nothing arrived (message,
+        result, ``.wait`` deadline, a new snapshot that changes its beliefs) and it has nothing
+        to do but wait — for its actions' results, too (they come from the other thread)."""
+        name = agent.name
+        if not agent.dormant or name in self.inbox or self.feedback.get(name):
+            return False
+        clock = self.clock
+        if any(d <= clock for d in agent.deadlines()):
+            return False
+        if percepts is None or percepts is seen:
+            return True
+        return not perceives_change(agent.belief_base, percepts)
+
     def _run_async(self) -> RunResult:
         env = self.env
         names = [a.name for a in self.agents]
@@ -455,13 +571,15 @@ class Runner:
         results: dict[str, list[tuple[int, bool, str]]] = defaultdict(list)
         snapshot: dict[str, tuple[Struct, ...] | None] = {}
         stop = threading.Event()
+        news = threading.Event()  # a snapshot or results came: sleeping agents may wake
         failure: list[str] = []
         perceivable = getattr(env, "perceivable", True)
+        incoming = getattr(env, "messages", None)
 
         def publish() -> None:
             new = {}
             for n in names:
-                new[n] = tuple(env.percepts(n)) if perceivable else None
+                new[n] = tuple(self._checked_percepts(n)) if perceivable else None
             nonlocal snapshot
             snapshot = new  # one reference: readers see all of a snapshot or none of it
 
@@ -477,16 +595,27 @@ class Runner:
                     with lock:
                         todo = list(actions)
                         actions.clear()
+                    done: list[tuple[str, tuple[int, bool, str]]] = []
                     for name, aid, action in todo:
-                        ok = bool(env.execute(name, action))
-                        with lock:
-                            results[name].append(
-                                (aid, ok, "" if ok else "the environment failed the action")
-                            )
+                        ok = bool(self._env("execute", env.execute, name, action))
+                        done.append(
+                            (name, (aid, ok, "" if ok else "the environment failed the action"))
+                        )
                     if update is not None:
                         update()
                     publish()
+                    # results after the snapshot that follows them: a cycle that reads a
+                    # result perceives the world after its action
+                    if done:
+                        with lock:
+                            for name, result in done:
+                                results[name].append(result)
+                    news.set()
                     stop.wait(self.options.period)
+            except EnvironmentError as e:
+                failure.append(str(e))
+                ready.set()
+                stop.set()
             except Exception as e:
                 failure.append(f"the environment failed: {type(e).__name__}: {e}")
                 ready.set()
@@ -500,24 +629,38 @@ class Runner:
         limit = self.options.max_cycles
         rounds = 0
         idle_since: float | None = None
+        seen: dict[str, object] = {}  # the snapshot each agent last perceived or checked
         try:
             while not stop.is_set():
                 if limit is not None and rounds >= limit:
                     return RunResult(rounds, "max-cycles", self.errors)
+                news.clear()
                 self._advance_clock(perceivable)
+                if incoming is not None:  # messages from outside (ROS's inbox)
+                    for m in incoming():
+                        self.inbox[m.receiver].append(m)
+                ran = False
                 for agent in self.agents:
+                    name = agent.name
                     with lock:
-                        fb = results.pop(agent.name, [])
-                    self.feedback[agent.name].extend(fb)
+                        fb = results.pop(name, None)
+                    if fb:
+                        self.feedback[name].extend(fb)
                     snap = snapshot
-                    percepts = snap.get(agent.name)
+                    percepts = snap.get(name)
+                    if self._dormant(agent, percepts, seen.get(name)):
+                        seen[name] = percepts
+                        continue  # a cycle now would change nothing
+                    seen[name] = percepts
+                    ran = True
                     t = self._cycle(agent, list(percepts) if percepts is not None else None)
                     if t.actions:
                         with lock:
                             for a in t.actions:
                                 actions.append((agent.name, agent.pending_action_id(a), a))
                 self._post()
-                rounds += 1
+                if ran:  # rounds count those in which some agent reasoned
+                    rounds += 1
                 if any(a.stopped for a in self.agents):
                     return RunResult(rounds, "stopMAS", self.errors)
                 waiting_actions = any(a.acting for a in self.agents)
@@ -526,10 +669,12 @@ class Runner:
                     if finished is None or finished():
                         return RunResult(rounds, "idle", self.errors)
                     idle_since = idle_since or time.monotonic()
-                    time.sleep(self.options.period / 2)
+                    news.wait(self.options.period / 2)
                 else:
                     idle_since = None
-                    if waiting_actions and not any(a.runnable for a in self.agents):
+                    if not ran:  # every agent sleeps: until the environment's next news
+                        news.wait(self.options.period)
+                    elif waiting_actions and not any(a.runnable for a in self.agents):
                         time.sleep(self.options.period / 4)
             return RunResult(rounds, "environment-error", self.errors, failure)
         finally:

@@ -50,6 +50,7 @@ class Call:
         deed: Deed | None,
         raw: tuple[Term, ...] = (),
         subst: Subst | None = None,
+        args: tuple[Term, ...] | None = None,
     ) -> None:
         self.step = step
         self.intention = intention
@@ -60,8 +61,10 @@ class Call:
             raw = term.args if isinstance(term, Struct) else ()
         self.raw: tuple[Term, ...] = raw
         s: Subst = im.subst if im is not None else (subst if subst is not None else {})
-        q = step.query
-        self.args = tuple(resolve(a, s, q) for a in raw)
+        if args is None:  # (``args``: the caller instantiated ``raw`` under ``s`` already)
+            q = step.query
+            args = tuple([a if a.inert else resolve(a, s, q) for a in raw])
+        self.args = args
         self.subst: Subst = s
         self.suspended: Waiting | None = None
         # set when the action took care of the current intention itself (dropped it, ...)

@@ -14,6 +14,7 @@ The same function runs agents (:mod:`agentbox.runtime`) and is explored by the c
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
+from time import perf_counter
 
 from agentbox.lang.ast import Struct
 from agentbox.semantics.kernel import requeue
@@ -35,7 +36,7 @@ from agentbox.semantics.state import AgentState, Message
 from agentbox.semantics.step import Step, Transition
 from agentbox.semantics.wake import can_sleep, start_cycle, wake
 
-__all__ = ["JASON", "can_sleep", "cycle", "reason", "run_cycle"]
+__all__ = ["JASON", "can_sleep", "cycle", "reason", "reason_timed", "run_cycle", "sense"]
 
 JASON = JasonSelection()
 
@@ -89,6 +90,52 @@ def reason(
     only when it needs them. ``jump_clock=False``: the clock does not jump to the next
     deadline when only waiting intentions are left (the caller keeps the time).
     """
+    if percepts is not None or messages or step.waiting or step.mailbox:
+        sense(step, percepts, messages, jump_clock)
+    else:  # nothing to sense but the time (the usual cycle of a busy agent)
+        step.clock += step.config.tick
+    if selection.first_only:  # one choice each time: deliberate and act on this one step
+        if step.events:
+            step.event = None
+            _deliberate_first(step, selection)
+        _act_first(step, selection)
+        return [step]
+    steps = deliberate(step, selection) if step.events else [step]
+    return act(steps, selection)
+
+
+def reason_timed(
+    step: Step,
+    selection: Selection,
+    percepts: Iterable[Struct] | None,
+    messages: Sequence[Message],
+    times: list[float],
+    *,
+    jump_clock: bool = True,
+) -> list[Step]:
+    """:func:`reason`, adding to ``times`` the seconds spent sensing (clock, percepts,
+    messages, woken intentions), deliberating (event and plan selection) and acting
+    (an intention's step): the reasoning profile (``agentbox run --profile``)."""
+    t0 = perf_counter()
+    sense(step, percepts, messages, jump_clock)
+    t1 = perf_counter()
+    steps = deliberate(step, selection) if step.events else [step]
+    t2 = perf_counter()
+    done = act(steps, selection)
+    t3 = perf_counter()
+    times[0] += t1 - t0
+    times[1] += t2 - t1
+    times[2] += t3 - t2
+    return done
+
+
+def sense(
+    step: Step,
+    percepts: Iterable[Struct] | None,
+    messages: Sequence[Message],
+    jump_clock: bool,
+) -> None:
+    """The sensing part of a cycle: the clock, percepts (BUF), messages, woken intentions."""
     step.clock += step.config.tick
     if messages:  # before the clock may jump: a delivered answer is not past its timeout
         step.mailbox += tuple(messages)
@@ -100,8 +147,6 @@ def reason(
         proc_msg(step)
     if step.waiting and (step.events or step.added or step.removed):
         wake(step)
-    steps = deliberate(step, selection) if step.events else [step]
-    return act(steps, selection)
 
 
 def deliberate(step: Step, selection: Selection) -> list[Step]:
@@ -109,6 +154,8 @@ def deliberate(step: Step, selection: Selection) -> list[Step]:
     with a deterministic selection); after an external event nobody handles is discarded,
     the event is selected again (Jason goes back to SelEv within the same cycle)."""
     step.event = None
+    if selection.first_only:
+        return [_deliberate_first(step, selection)]
     out: list[Step] = []
     todo = sel_ev(step, selection)
     while todo:
@@ -133,9 +180,42 @@ def deliberate(step: Step, selection: Selection) -> list[Step]:
     return out
 
 
+def _deliberate_first(step: Step, selection: Selection) -> Step:
+    """:func:`deliberate` under a selection that takes the first of everything (Jason's):
+    the same rules on the one step, without the lists of choices."""
+    while True:
+        sel_ev(step, selection)
+        if step.event is None:
+            return step
+        candidates = rel_pl(step)
+        if candidates:
+            options = appl_pl(step, candidates, selection.wanted)
+            if options:
+                sel_appl(step, selection, options)
+                add_im(step)
+                return step
+        if not no_applicable_plan(step, relevant=bool(candidates)):
+            return step
+        step.event = None
+
+
+def _act_first(s: Step, selection: Selection) -> None:
+    """:func:`act` on one step under a selection that takes the first intention."""
+    if s.feedback:
+        cleared = proc_act(s)
+        if cleared is not None:
+            requeue(s, cleared)
+    if s.running:
+        sel_int(s, selection)
+    exec_int(s)
+
+
 def act(steps: list[Step], selection: Selection) -> list[Step]:
     """ProcAct → SelInt → ExecInt (and ClrInt) on each deliberated step: an action result
     first, then the intention the selection chooses runs one formula."""
+    if selection.first_only and len(steps) == 1:  # one step, one choice of intention
+        _act_first(steps[0], selection)
+        return steps
     out: list[Step] = []
     for s in steps:
         if s.feedback:

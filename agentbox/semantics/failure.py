@@ -12,6 +12,7 @@ from agentbox.lang.order import sorted_annots
 from agentbox.lang.printer import print_trigger
 from agentbox.semantics.errors import ReasoningError
 from agentbox.semantics.fork import drop_other_branches, fork_point
+from agentbox.semantics.goal_states import goal_finished, goal_state
 from agentbox.semantics.literals import loc_of, show
 from agentbox.semantics.state import Event, Intention
 from agentbox.semantics.step import FAIL, Failure, Step
@@ -27,6 +28,22 @@ __all__ = [
 
 
 NO_CODE = atom("no_code")
+
+
+HAS_FAILURE_PLAN = atom("has_failure_plan")
+
+
+def goal_failed(step: Step, i: Intention, im: Any, handled: bool) -> None:
+    """Jason's generateGoalDeletion tells the goal listeners: ``im``'s goal failed; it goes on
+    in a failure plan (``executing``), or it and every goal below it are finished."""
+    goal_state(step, im.trigger, "failed", None, im.subst)
+    if handled:
+        goal_state(step, im.trigger, "executing", HAS_FAILURE_PLAN, im.subst)
+        return
+    goal_finished(step, im.trigger, None, im.subst)
+    for other in i.ims:
+        if other is not im:
+            goal_finished(step, other.trigger, "failed", other.subst)
 
 
 def error_annots(kind: str, message: str, code: Term | None, loc: Any) -> tuple[Term, ...]:
@@ -122,13 +139,18 @@ def generate_goal_deletion(
     im = i.top
     found = find_event_for_failure(step, i, im.trigger)
     ended = fork_failure(step, i, found[2] if found is not None else None)
+    if im.trigger.is_goal:
+        goal_failed(step, i, im, found is not None)
     code = None
     loc = None
     if isinstance(formula, Deed):
         try:
             code = resolve(formula.term, im.subst, step.query)
         except ReasoningError:  # the formula's own error (``X = math.floor(a)``): not evaluated
-            code = resolve(formula.term, im.subst)
+            try:
+                code = resolve(formula.term, im.subst)
+            except ReasoningError:  # its arithmetic is the error (``X = 1 div 0``): as written
+                code = formula.term
         loc = formula.loc
     elif formula is not None:
         loc = getattr(formula, "loc", None)
@@ -163,6 +185,14 @@ def goal_deletion_from_event(step: Step, e: Event, kind: str, message: str) -> N
         start = t if not t.is_addition else i.top.trigger
         found = find_event_for_failure(step, i, start)
     ended = i is not None and fork_failure(step, i, found[2] if found is not None else None)
+    if t.is_goal:  # Jason's generateGoalDeletionFromEvent tells the goal listeners
+        goal_state(step, t, "failed")
+        if found is not None:
+            goal_state(step, t, "executing", HAS_FAILURE_PLAN)
+        else:
+            goal_finished(step, t, None)
+            for other in i.ims if i is not None else ():
+                goal_finished(step, other.trigger, "failed", other.subst)
     where = loc_of(t.literal)
     if found is None or ended:
         step.failures += (Failure(kind, message, where, print_trigger(t), not ended),)

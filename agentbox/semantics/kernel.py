@@ -5,9 +5,10 @@ plans, giving a subgoal's results to the plan that posted it.
 
 from __future__ import annotations
 
-from agentbox.lang.ast import Deed, DeedKind, Trigger, Var
+from agentbox.lang.ast import Deed, DeedKind, Term, Trigger, TriggerOp, TriggerType, Var
+from agentbox.semantics.goal_states import goal_finished
 from agentbox.semantics.logic import Query
-from agentbox.semantics.state import IM, Intention
+from agentbox.semantics.state import IM, Frames, Intention
 from agentbox.semantics.step import CLR_INT, Step
 from agentbox.semantics.terms import FRESH, Subst, free_vars, resolve, substitute, unify
 
@@ -34,60 +35,71 @@ def clr_int(step: Step, i: Intention) -> Intention | None:
     """ClrInt: pop finished plans off the intention. A finished subgoal gives its results to
     the plan that called it, whose goal formula is then done; a finished ``-!g`` plan stands for
     the goal that failed (the plans above that goal are discarded). None when the whole
-    intention is done."""
-    if i.ims and i.ims[-1].body is not None:  # the usual case: nothing finished, no copy
+    intention is done. Each pop is O(1) (the stack is a persistent chain)."""
+    node = i.frames
+    if node is not None and node.im.body is not None:  # the usual case: nothing finished
         return i
-    ims = list(i.ims)
     q = step.query
     cleared = False
-    while ims:
-        top = ims[-1]
+    while node is not None:
+        top = node.im
         if top.body is not None:
             break
-        ims.pop()
+        node = node.below
         cleared = True
-        if not ims:
-            break
         t = top.trigger
+        if t.type is not TriggerType.BELIEF and t.op is not TriggerOp.GOAL_STATE:
+            goal_finished(step, t, "achieved", top.subst)  # ^!g[state(achieved)]
+        if node is None:
+            break
         if t.is_goal and not t.is_addition:
-            unwind_failure(ims, t, q)
-            if not ims:
+            node = unwind_failure(node, t, q)
+            if node is None:
                 break
-        caller = ims[-1]
+        caller = node.im
         if caller.body is not None:
-            ims[-1] = caller.with_body(caller.body.next, join_values(caller, top, q))
+            node = Frames(
+                caller.with_body(caller.body.next, join_values(caller, top, q)), node.below
+            )
     if cleared:
         step.fired |= CLR_INT
-    if not ims:
+    if node is None:
         return None
     if not cleared:
         return i
     # an intention that was atomic keeps the atomic slot until SelInt next takes it (Jason)
-    return Intention(i.iid, tuple(ims), i.atomic, atomic=i.atomic)  # popping adds no atomic plan
+    return Intention.on(i.iid, node, i.atomic)  # popping adds no atomic plan
 
 
-def unwind_failure(ims: list[IM], fail: Trigger, q: Query) -> None:
-    """After a ``-!g`` plan: drop the plans above the failed goal ``g`` and ``g``'s own."""
+def _posts(im: IM, lit: Term, q: Query) -> bool:
+    """``im``'s current formula is the goal ``!g`` that unifies with ``lit``."""
+    body = im.body
+    if body is None:
+        return False
+    f = body.formula
+    return (
+        isinstance(f, Deed)
+        and f.kind is DeedKind.ACHIEVE
+        and unify(resolve(f.term, im.subst, q), lit, {}, q) is not None
+    )
+
+
+def unwind_failure(node: Frames, fail: Trigger, q: Query) -> Frames | None:
+    """After a ``-!g`` plan: drop the plans above the failed goal ``g`` and ``g``'s own
+    (``node`` is the stack under the ``-!g`` plan; the result what is left)."""
     lit = fail.literal
-    im = ims[-1]
-    if im.body is None or not (
-        isinstance(im.body.formula, Deed)
-        and im.body.formula.kind is DeedKind.ACHIEVE
-        and unify(resolve(im.body.formula.term, im.subst, q), lit, {}, q) is not None
-    ):
-        im = ims.pop()
+    if not _posts(node.im, lit, q):
+        im = node.im
+        below = node.below
         while (
-            ims
+            below is not None
             and not (im.trigger.is_goal and unify(im.trigger.literal, lit, {}, q) is not None)
-            and not (
-                ims[-1].body is not None
-                and isinstance(ims[-1].body.formula, Deed)
-                and ims[-1].body.formula.kind is DeedKind.ACHIEVE
-                and unify(resolve(ims[-1].body.formula.term, ims[-1].subst, q), lit, {}, q)
-                is not None
-            )
+            and not _posts(below.im, lit, q)
         ):
-            im = ims.pop()
+            im = below.im
+            below = below.below
+        return below
+    return node
 
 
 def join_values(caller: IM, callee: IM | None, q: Query) -> Subst:

@@ -56,6 +56,7 @@ _SELF_ONLY = (SOURCE_SELF,)
 
 
 _BUILDERS: dict[int, tuple[Term, Any]] = {}
+_MAX_BUILDERS = 4096
 
 
 def _builder(term: Term) -> Any:
@@ -63,6 +64,8 @@ def _builder(term: Term) -> Any:
     identity): a literal written without annotations gets ``source(self)`` as it is built."""
     entry = _BUILDERS.get(id(term))
     if entry is None or entry[0] is not term:
+        if len(_BUILDERS) >= _MAX_BUILDERS:  # terms built at run time (``?b`` posted) come and go
+            _BUILDERS.clear()
         plain = type(term) is Struct and not term.annots
         entry = _BUILDERS[id(term)] = (term, compile_builder(term, _SELF_ONLY if plain else ()))
     return entry[1]
@@ -88,15 +91,33 @@ def goal_literal(term: Term, s: Subst, q: Query) -> tuple[Struct, tuple[str, ...
             "body_var_without_value" if type(lit) is Var else "body_var_not_literal",
             f"{show(lit)} is not a literal",
         )
+    names: tuple[str, ...] | None
     if lit.ground:
         names = _NO_NAMES
     else:
-        names = tuple(free_vars(lit))
+        names = _arg_vars(lit) if lit.annots is _SELF_ONLY and lit.ns is None else None
+        if names is None:
+            names = tuple(free_vars(lit))
         if names != _CANONICAL[: len(names)]:
             lit = substitute(lit, fresh_names(names))
     if lit.annots is _SELF_ONLY:  # attached by the builder
         return lit, names
     return _with_source(lit), names
+
+
+def _arg_vars(lit: Struct) -> tuple[str, ...] | None:
+    """``free_vars(lit)`` for a literal (with ground annotations) whose arguments are ground or
+    plain variables, as ``!fact(N - 1, N * A, X)`` builds it; None for any other."""
+    names: list[str] = []
+    for a in lit.args:
+        if a.ground:
+            continue
+        if type(a) is not Var or a.annots:
+            return None
+        name = a.name
+        if name[0] != "_" and name not in names:
+            names.append(name)
+    return tuple(names)
 
 
 def _with_source(lit: Term) -> Struct:

@@ -56,6 +56,7 @@ __all__ = [
     "DEFAULT_MAX_DEPTH",
     "Query",
     "QueryFunction",
+    "first_belief_answer",
     "indicator",
     "matches",
     "solve",
@@ -174,8 +175,22 @@ def _plain_vars(t: Term) -> bool:
     return True
 
 
+def any_belief(v: Var, s: Subst, q: Query) -> Iterator[Subst]:
+    """``_[source(ag)]`` queried: each belief that unifies with a variable with annotations
+    (Jason's VarTerm is a literal whose candidate beliefs are all of them)."""
+    for b in tuple(q.beliefs):
+        if type(b) is not Struct:
+            continue
+        fact: Term = b if b.ground else substitute(b, q.fresh(free_vars(b)))
+        s1 = unify(v, fact, s, q)
+        if s1 is not None:
+            yield s1
+
+
 def solve_first(formula: Term, s: Subst, q: Query) -> Subst | None:
     """The first answer to ``formula``, or None."""
+    if type(formula) is RelExpr:  # (``X = N`` in a body: its only answer, no generator)
+        return _relation(formula, s, q)
     for answer in solve(formula, s, q):
         return answer
     return None
@@ -189,6 +204,8 @@ def solve(formula: Term, s: Subst, q: Query) -> Iterator[Subst]:
         t = deref(t, s)
         tt = type(t)
         if tt is Var:
+            if t.annots:  # type: ignore[attr-defined]
+                return any_belief(t, s, q)  # type: ignore[arg-type]
             raise ReasoningError("unbound_variable", f"the variable {t.name} has no value to query")  # type: ignore[attr-defined]
     if tt is Struct:
         return _literal(t, s, q)  # type: ignore[arg-type]
@@ -294,6 +311,29 @@ def _beliefs(lit: Struct, s: Subst, q: Query) -> Iterator[Subst]:
                     yield s1
         else:
             yield from _rule(lit, item, s, q)  # type: ignore[arg-type]
+
+
+def first_belief_answer(lit: Struct, s: Subst, q: Query) -> Subst | None:
+    """The first answer to the literal ``lit`` (not an internal action, not ``true`` or
+    ``false``) from the beliefs and rules: ``solve_first``'s result, without its generators
+    (a plan context that is one belief literal, ``: next(X)``, is tested this way)."""
+    annots_open = _annots_open(lit)
+    for item in _candidates(lit, s, q):
+        if type(item) is Struct:
+            fact: Struct = item
+            if not fact.ground:
+                fact = substitute(fact, q.fresh(free_vars(fact)))  # type: ignore[assignment]
+            if annots_open and fact.annots:
+                for answer in _with_annots(lit, fact, s, q):
+                    return answer
+            else:
+                one = unify(lit, fact, s, q)
+                if one is not None:
+                    return one
+        else:
+            for answer in _rule(lit, item, s, q):  # type: ignore[arg-type]
+                return answer
+    return None
 
 
 def matches(lit: Struct, s: Subst, q: Query) -> Iterator[tuple[Subst, Struct | None]]:
@@ -587,10 +627,20 @@ def _run(state: State, q: Query) -> Iterator[Subst]:
             elif tt is Var:
                 value = deref(item, s)
                 if type(value) is Var:
-                    raise ReasoningError(
-                        "unbound_variable", f"the variable {value.name} has no value to query"
-                    )
-                goals = (value, rest)
+                    if not value.annots:
+                        raise ReasoningError(
+                            "unbound_variable", f"the variable {value.name} has no value to query"
+                        )
+                    ways = any_belief(value, s, q)
+                    s1 = next(ways, None)
+                    if s1 is None:
+                        ok = False
+                    else:
+                        cps.append((_ANSWERS, ways, rest, depth))
+                        s = s1
+                        goals = rest
+                else:
+                    goals = (value, rest)
             else:
                 raise ReasoningError(
                     "invalid_query", f"{format_term(item)} is not a formula that can be queried"

@@ -49,7 +49,6 @@ from agentbox.lang.order import sorted_annots
 from agentbox.lang.parser import parse_term
 from agentbox.semantics.failure import generate_goal_deletion
 from agentbox.semantics.kernel import advance, proceed
-from agentbox.semantics.program import DEFAULT_PLANS_FROM
 from agentbox.semantics.state import Event, Intention, Message, Waiting
 from agentbox.semantics.terms import resolve, unify
 
@@ -110,6 +109,8 @@ def nested_source(content: Term, src: Term) -> Term:
         return ListTerm(tuple(nested_source(t, src) for t in content.items))
     if type(content) is Struct:
         lit: Struct = content
+        if not lit.annots:  # the usual message: just the new source
+            return lit.with_annots((Struct("source", (src,)),))
         old = tuple(a for a in lit.annots if type(a) is Struct and a.functor == "source")
         rest = tuple(a for a in lit.annots if not (type(a) is Struct and a.functor == "source"))
         return lit.with_annots(sorted_annots((*rest, Struct("source", (src,), sorted_annots(old)))))
@@ -200,10 +201,7 @@ KQML_RECEIVED = "kqml_received"
 def has_user_kqml_plans(step: Step) -> bool:
     """The agent has plans of its own for ``+!kqml_received(...)`` (then, as in Jason, every
     message goes through them)."""
-    for p in step.plans.candidates(TriggerOp.ADD, TriggerType.ACHIEVE, _KQML_EVENT):
-        if p.index < DEFAULT_PLANS_FROM:
-            return True
-    return False
+    return step.plans.has_own_candidate(TriggerOp.ADD, TriggerType.ACHIEVE, _KQML_EVENT)
 
 
 _KQML_EVENT = Struct(KQML_RECEIVED, (Var("S"), Var("P"), Var("C"), Var("M")))

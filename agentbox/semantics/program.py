@@ -135,10 +135,14 @@ class PlanLibrary:
     kind and are merged into each lookup in plan order.
     """
 
-    __slots__ = ("_cache", "_hash", "_index", "_wild", "plans")
+    __slots__ = ("_cache", "_hash", "_index", "_own", "_wild", "meta", "plans")
 
     def __init__(self, plans: tuple[CompiledPlan, ...]) -> None:
         self.plans = plans
+        # some plan handles goal meta events (``^!g``): without one, posting them is skipped
+        self.meta = any(p.op is TriggerOp.GOAL_STATE for p in plans) or any(
+            k[0] is TriggerOp.GOAL_STATE for k in DEFAULT_PLANS
+        )
         index: dict[Key, list[CompiledPlan]] = {}
         wild: dict[tuple[TriggerOp, TriggerType], list[CompiledPlan]] = {}
         for p in plans:
@@ -149,6 +153,7 @@ class PlanLibrary:
         self._index = {k: tuple(v) for k, v in index.items()}
         self._wild = {k: tuple(v) for k, v in wild.items()}
         self._cache: dict[Key, tuple[CompiledPlan, ...]] = {}
+        self._own: dict[Key, bool] = {}
         self._hash: int | None = None
 
     @staticmethod
@@ -183,6 +188,17 @@ class PlanLibrary:
 
     def has_candidate(self, op: TriggerOp, ttype: TriggerType, literal: Term) -> bool:
         return bool(self.candidates(op, ttype, literal))
+
+    def has_own_candidate(self, op: TriggerOp, ttype: TriggerType, literal: Struct) -> bool:
+        """Some plan of the agent's own, not a default one (``DEFAULT_PLANS``), could match
+        the event (known once per kind, functor and arity)."""
+        key = (op, ttype, literal.functor, len(literal.args))
+        own = self._own.get(key)
+        if own is None:
+            own = self._own[key] = any(
+                p.index < DEFAULT_PLANS_FROM for p in self.candidates(op, ttype, literal)
+            )
+        return own
 
     def add(self, plan: Plan, at_end: bool = True) -> PlanLibrary:
         """The library with ``plan`` added (at the end, or in front)."""

@@ -29,6 +29,7 @@ from agentbox.lang.ast import (
     Fork,
     If,
     Plan,
+    Rule,
     Struct,
     Term,
     Trigger,
@@ -41,10 +42,12 @@ from agentbox.lang.order import sorted_annots
 from agentbox.lang.printer import print_trigger
 from agentbox.semantics.beliefs import SOURCE_SELF, has_source
 from agentbox.semantics.calls import Call
+from agentbox.semantics.compile import ArgsBuilder, compile_args
 from agentbox.semantics.control import ForEach, Loop, exec_for, exec_if, exec_while
 from agentbox.semantics.errors import IA_FAILED, ReasoningError
 from agentbox.semantics.failure import generate_goal_deletion, goal_deletion_from_event
 from agentbox.semantics.fork import Join, exec_fork, exec_join
+from agentbox.semantics.goal_states import goal_state
 from agentbox.semantics.kernel import advance, call_names, clr_int, join_values, proceed, requeue
 from agentbox.semantics.literals import (
     event_literal,
@@ -58,7 +61,8 @@ from agentbox.semantics.literals import (
 from agentbox.semantics.logic import Query, solve, solve_first
 from agentbox.semantics.messages import handle_message
 from agentbox.semantics.program import PlanLibrary
-from agentbox.semantics.state import IM, Cont, Event, Intention, PendingAction
+from agentbox.semantics.rule_terms import change_rule
+from agentbox.semantics.state import IM, Cont, Event, Frames, Intention, PendingAction
 from agentbox.semantics.step import (
     ADD_IM,
     ADD_IM_TRO,
@@ -143,7 +147,11 @@ def sel_ev(step: Step, selection: Selection) -> list[Step]:
             step.fired |= SEL_EV
             return [step]
     if selection.first_only:
-        return [_take_event(step, 0)]
+        events = step.events
+        step.event = events[0]
+        step.events = events[1:]
+        step.fired |= SEL_EV
+        return [step]
     choices = selection.select_event(step)
     if len(choices) == 1:
         return [_take_event(step, choices[0])]
@@ -261,7 +269,7 @@ def no_applicable_plan(step: Step, relevant: bool) -> bool:
     assert e is not None
     t = e.trigger
     kind = "applicable" if relevant else "relevant"
-    if t.is_goal:
+    if t.is_goal and t.op is not TriggerOp.GOAL_STATE:  # a meta event ^!g is discarded
         step.fired |= REL2 if not relevant else APPL2
         msg = f"found a goal for which there is no {kind} plan: {print_trigger(t)}"
         if t.is_addition:
@@ -296,8 +304,9 @@ def add_im(step: Step) -> None:
         step.running += (Intention(step.free_intention_id(), (IM(plan, t, plan.body, opt.subst),)),)
         step.fired |= ADD_IM
         return
-    ims = i.ims
-    top = ims[-1]
+    frames = i.frames
+    assert frames is not None
+    top = frames.im
     body = top.body
     if body is not None and body.next is None and t.op is _ADD and t.type is not _BELIEF:
         tt = top.trigger
@@ -309,11 +318,14 @@ def add_im(step: Step) -> None:
                 and a.functor == b.functor
                 and len(a.args) == len(b.args)
             ):
-                if len(ims) > 1:
-                    im = IM(plan, t, plan.body, opt.subst, _tro_ret(ims[-2], top, step.query))
-                    step.running += (i.replace_top(im),)
+                below = frames.below
+                if below is not None:
+                    im = IM(plan, t, plan.body, opt.subst, _tro_ret(below.im, top, step.query))
+                    step.running += (Intention.on(i.iid, Frames(im, below)),)
                 else:
-                    step.running += (Intention(i.iid, (IM(plan, t, plan.body, opt.subst),)),)
+                    step.running += (
+                        Intention.on(i.iid, Frames(IM(plan, t, plan.body, opt.subst), None)),
+                    )
                 step.fired |= ADD_IM_TRO
                 return
     step.running += (i.push(IM(plan, t, plan.body, opt.subst)),)
@@ -326,18 +338,35 @@ _BELIEF = TriggerType.BELIEF
 _ACHIEVE = TriggerType.ACHIEVE
 
 
+_FRESH_TUPLES: dict[int, tuple[Term, ...]] = {}
+
+
+def _fresh_tuple(n: int) -> tuple[Term, ...]:
+    """``(#1, ..., #n)``, shared."""
+    t = _FRESH_TUPLES.get(n)
+    if t is None:
+        t = _FRESH_TUPLES[n] = tuple([fresh_var(k) for k in range(1, n + 1)])
+    return t
+
+
 def _tro_ret(base: IM, top: IM, q: Query) -> tuple[Term, ...] | None:
     """After tail-recursion optimisation removes ``top``, how ``base``'s ``#k`` read in the new
     intended means: ``top``'s value for each, renamed as ``top``'s last goal renamed them."""
-    n = len(call_names(base, q))
+    calls = base.calls  # recorded by AchvGl as the goal was posted (usually)
+    n = len(calls if calls is not None else call_names(base, q))
     if n == 0:
         return None
-    own = top.ret if top.ret is not None else tuple([fresh_var(k) for k in range(1, n + 1)])
+    own = top.ret if top.ret is not None else _fresh_tuple(n)
     # the names ``top``'s goal renamed #1... (recorded by AchvGl as it posted the goal)
-    names = call_names(top, q)
+    names = top.calls
+    if names is None:
+        names = call_names(top, q)
     sub = top.subst
     if is_canonical(names):  # the goal passed its #k on as they were: nothing to rename
-        return tuple([resolve(r, sub, q) for r in own])
+        for r in own:
+            if type(r) is not Var or r.name in sub:
+                return tuple([resolve(r, sub, q) for r in own])
+        return own  # each still a free variable of ``top``: resolving changes nothing
     renaming = fresh_names(names)
     return tuple([substitute(resolve(r, sub, q), renaming) for r in own])
 
@@ -379,13 +408,21 @@ def sel_int(step: Step, selection: Selection) -> list[Step]:
     for idx, i in enumerate(step.running):
         if i.atomic:
             # taking it empties Jason's atomic slot: one that only held it is atomic no more
-            step.selected = i if any(im.plan.atomic for im in i.ims) else Intention(i.iid, i.ims)
+            frames = i.frames
+            step.selected = (
+                i if frames is not None and frames.atomic else Intention.on(i.iid, frames)
+            )
             step.running = step.running[:idx] + step.running[idx + 1 :]
             step.intention = step.selected.iid
             step.fired |= SEL_INT
             return [step]
     if selection.first_only:
-        return [_take_intention(step, 0)]
+        running = step.running
+        i = step.selected = running[0]
+        step.running = running[1:]
+        step.intention = i.iid
+        step.fired |= SEL_INT
+        return [step]
     choices = selection.select_intention(step)
     if len(choices) == 1:
         return [_take_intention(step, choices[0])]
@@ -410,7 +447,7 @@ def exec_int(step: Step) -> None:
     i = step.selected
     if i is None:
         return
-    im = i.ims[-1]
+    im = i.top
     if im.body is None:  # an empty or finished plan: ClrInt will pop it
         step.selected = None
         step.fired |= EXEC_INT
@@ -439,14 +476,18 @@ def exec_int(step: Step) -> None:
 def achv_gl(step: Step, i: Intention, im: IM, d: Deed) -> None:
     """AchvGl: ``!g`` posts the goal as an event that carries the intention, which waits on it."""
     lit, im.calls = goal_literal(d.term, im.subst, step.query)
-    step.events += (Event(Trigger(_ADD, _ACHIEVE, lit), i),)
+    trigger = Trigger(_ADD, _ACHIEVE, lit)
+    step.events += (Event(trigger, i),)
+    goal_state(step, trigger, "pending")
 
 
 def achv_gl_new_focus(step: Step, i: Intention, im: IM, d: Deed) -> None:
     """AchvGl with a new focus: ``!!g`` posts the goal as an external event (a new intention
     will pursue it) and the plan goes on."""
     lit = event_literal(d.term, im.subst, step.query)
-    step.events += (Event(Trigger(_ADD, _ACHIEVE, lit)),)
+    trigger = Trigger(_ADD, _ACHIEVE, lit)
+    step.events += (Event(trigger),)
+    goal_state(step, trigger, "pending")
     proceed(step, i, advance(im))
 
 
@@ -463,16 +504,24 @@ def action(step: Step, i: Intention, im: IM, d: Deed) -> None:
     if type(term) is not Struct:
         raise ReasoningError("body_var_not_literal", f"{show(term)} is not an action")
     if "." in term.functor:
-        int_act(step, i, im, Deed(DeedKind.INTERNAL_ACTION, term, d.loc))
+        int_act(step, i, im, Deed(DeedKind.INTERNAL_ACTION, term, d.loc), compiled=False)
         return
     aid = step.free_action_id()
     step.pending += (PendingAction(aid, term, i),)
     step.actions += (term,)
 
 
-def int_act(step: Step, i: Intention, im: IM, d: Deed) -> None:
+# the compiled instantiation of an internal action's arguments, by the identity of the plan
+# body's formula (kept in the entry, so that its id is not reused while the entry lives)
+_ARGS: dict[int, tuple[Deed, ArgsBuilder]] = {}
+_MAX_ARGS = 4096
+
+
+def int_act(step: Step, i: Intention, im: IM, d: Deed, compiled: bool = True) -> None:
     """IntAct: run the internal action (a body action with a :class:`Call`, or a query
-    action's first answer); it fails the plan when it answers false or nothing."""
+    action's first answer); it fails the plan when it answers false or nothing.
+    ``compiled=False``: ``d`` was made for this call (its arguments are instantiated once,
+    not compiled)."""
     term = d.term
     assert isinstance(term, Struct)
     name = term.functor
@@ -488,7 +537,15 @@ def int_act(step: Step, i: Intention, im: IM, d: Deed) -> None:
             raise ReasoningError(IA_FAILED, "")  # Jason: error_msg("")
         proceed(step, i, im.with_body(rest, settle(answer, q)))
         return
-    call = Call(step, i, im, d)
+    if compiled:
+        entry = _ARGS.get(id(d))
+        if entry is None or entry[0] is not d:
+            if len(_ARGS) >= _MAX_ARGS:  # plans added at run time come and go
+                _ARGS.clear()
+            entry = _ARGS[id(d)] = (d, compile_args(term.args))
+        call = Call(step, i, im, d, args=entry[1](im.subst, q))
+    else:
+        call = Call(step, i, im, d)
     result = body_action(call)
     if result is None or result is False:
         raise ReasoningError(IA_FAILED, "")  # Jason: error_msg("")
@@ -639,6 +696,10 @@ def _change_plan(step: Step, i: Intention, im: IM, d: Deed, term: CodeTerm) -> N
     """``+{ plan }`` adds a plan (``+>`` at the end), ``-{ plan }`` removes it, as Jason's
     parser turns them into ``.add_plan`` / ``.remove_plan``."""
     code = term.code
+    if isinstance(code, Rule):  # +{ h :- b }: a rule in the belief base (-{ ... } removes it)
+        change_rule(step, code, d.kind)
+        proceed(step, i, advance(im))
+        return
     if not isinstance(code, Plan):
         raise ReasoningError(
             "body_var_not_literal", "only a plan can be added or removed with + or -"

@@ -33,6 +33,7 @@ __all__ = [
     "AgentState",
     "Cont",
     "Event",
+    "Frames",
     "Intention",
     "Message",
     "PendingAction",
@@ -152,8 +153,82 @@ def _same_plan(a: CompiledPlan, b: CompiledPlan) -> bool:
     return a is b or (a.index == b.index and a.source == b.source and a.plan == b.plan)
 
 
+class Frames:
+    """A persistent stack of intended means: ``im`` on top of ``below`` (None at the bottom).
+
+    Pushing, popping and replacing the top share the rest of the stack, so each is O(1)
+    whatever the depth (a plan recursing 100,000 deep without tail calls); ``size``, whether
+    some plan in it is ``[atomic]``, and the hash are known per node, so that equality and
+    hashing of intentions (the checker's states) cost what differs, not the depth.
+    """
+
+    __slots__ = ("_hash", "atomic", "below", "im", "size")
+
+    def __init__(self, im: IM, below: Frames | None) -> None:
+        self.im = im
+        self.below = below
+        if below is None:
+            self.size = 1
+            self.atomic: bool = im.plan.atomic
+        else:
+            self.size = below.size + 1
+            self.atomic = below.atomic or im.plan.atomic
+        self._hash: int | None = None
+
+    @staticmethod
+    def of(ims: tuple[IM, ...] | list[IM]) -> Frames | None:
+        """The stack of ``ims`` (the last on top; None when empty)."""
+        f: Frames | None = None
+        for im in ims:
+            f = Frames(im, f)
+        return f
+
+    def ims(self) -> tuple[IM, ...]:
+        """The intended means from the bottom up."""
+        out: list[IM] = []
+        f: Frames | None = self
+        while f is not None:
+            out.append(f.im)
+            f = f.below
+        out.reverse()
+        return tuple(out)
+
+    def __eq__(self, other: object) -> bool:
+        a: Frames | None = self
+        b = other
+        if type(b) is not Frames or b.size != self.size:
+            return False
+        while a is not b:
+            if a is None or b is None:
+                return False
+            if a._hash is not None and b._hash is not None and a._hash != b._hash:
+                return False
+            if a.im != b.im:
+                return False
+            a, b = a.below, b.below
+        return True
+
+    def __hash__(self) -> int:
+        h = self._hash
+        if h is not None:
+            return h
+        # the nodes below without a hash yet, hashed from the bottom up (no recursion)
+        todo: list[Frames] = []
+        f: Frames | None = self
+        while f is not None and f._hash is None:
+            todo.append(f)
+            f = f.below
+        value: int = 0 if f is None or f._hash is None else f._hash
+        for node in reversed(todo):
+            value = node._hash = hash((value, node.im))
+        return value
+
+
 class Intention:
     """A stack of intended means (``ims[-1]`` on top), with a small identifying number.
+
+    The stack is a persistent :class:`Frames` chain (``frames``; None when empty): push, pop
+    and replacing the top are O(1); ``ims`` gives it as a tuple, from the bottom up.
 
     ``atomic``: some plan of the stack is ``[atomic]`` — or, with ``held``, the intention has
     just finished its atomic plans and keeps the atomic slot until it is next selected, as in
@@ -161,48 +236,71 @@ class Intention:
     pops its finished plans, and emptied only when SelInt takes it).
     """
 
-    __slots__ = ("_hash", "atomic", "iid", "ims")
+    __slots__ = ("_hash", "_ims", "atomic", "frames", "iid")
 
     def __init__(
         self, iid: int, ims: tuple[IM, ...], held: bool = False, atomic: bool | None = None
     ) -> None:
         self.iid = iid
-        self.ims = ims
-        if atomic is None:  # not known by the caller: look at every plan (a deep stack: slow)
-            atomic = held
-            if not atomic:
-                for im in ims:
-                    if im.plan.atomic:
-                        atomic = True
-                        break
+        frames = self.frames = Frames.of(ims)
+        self._ims: tuple[IM, ...] | None = ims if type(ims) is tuple else None
+        if atomic is None:
+            atomic = held or (frames is not None and frames.atomic)
         self.atomic = atomic
         self._hash: int | None = None
 
+    @staticmethod
+    def on(iid: int, frames: Frames | None, held: bool = False) -> Intention:
+        """The intention ``iid`` with the stack ``frames`` (atomic when a plan in it is, or
+        ``held``)."""
+        i = Intention.__new__(Intention)
+        i.iid = iid
+        i.frames = frames
+        i._ims = None
+        i.atomic = held or (frames is not None and frames.atomic)
+        i._hash = None
+        return i
+
+    @property
+    def ims(self) -> tuple[IM, ...]:
+        ims = self._ims
+        if ims is None:
+            f = self.frames
+            ims = self._ims = f.ims() if f is not None else ()
+        return ims
+
+    @property
+    def depth(self) -> int:
+        """How many intended means the stack holds."""
+        f = self.frames
+        return f.size if f is not None else 0
+
     @property
     def top(self) -> IM:
-        return self.ims[-1]
+        f = self.frames
+        assert f is not None, "an empty intention has no top"
+        return f.im
 
     def replace_top(self, im: IM) -> Intention:
-        # no plan below the top is atomic when this intention is not: no need to look again
-        return Intention(
-            self.iid, (*self.ims[:-1], im), atomic=None if self.atomic else im.plan.atomic
-        )
+        f = self.frames
+        assert f is not None, "an empty intention has no top"
+        return Intention.on(self.iid, Frames(im, f.below))
 
     def push(self, im: IM) -> Intention:
-        return Intention(self.iid, (*self.ims, im), atomic=None if self.atomic else im.plan.atomic)
+        return Intention.on(self.iid, Frames(im, self.frames))
 
     def __eq__(self, other: object) -> bool:
         return self is other or (
             type(other) is Intention
             and self.iid == other.iid
             and self.atomic == other.atomic
-            and self.ims == other.ims
+            and (self.frames == other.frames if self.frames is not None else other.frames is None)
         )
 
     def __hash__(self) -> int:
         h = self._hash
         if h is None:
-            h = self._hash = hash((self.iid, self.ims))
+            h = self._hash = hash((self.iid, self.frames))
         return h
 
     def __repr__(self) -> str:

@@ -311,6 +311,8 @@ class Step:
     def free_intention_id(self) -> int:
         """The smallest number no live intention uses (so identifiers stay canonical)."""
         # the sets directly, not through live_intentions(): this runs for every new intention
+        if not (self.running or self.events or self.pending or self.waiting or self.selected):
+            return 0  # (an agent that reacts to one event at a time: a message, a percept)
         used = {i.iid for i in self.running}
         used.update(e.intention.iid for e in self.events if e.intention is not None)
         used.update(p.intention.iid for p in self.pending)

@@ -30,6 +30,7 @@ from agentbox.lang.ast import (
     Not,
     Number,
     Or,
+    Plan,
     RelExpr,
     String,
     Struct,
@@ -141,11 +142,12 @@ def resolve(t: Term, s: Subst, ev: Evaluator | None = None) -> Term:
         return resolve(v, s, ev)
     if tt is Struct:
         st: Struct = t  # type: ignore[assignment]
+        # (list comprehensions: faster than generators, and this is the engine's busiest loop)
         if st.ground:
-            args = tuple(resolve(a, s, ev) for a in st.args) if st.args else ()
+            args = tuple([a if a.inert else resolve(a, s, ev) for a in st.args]) if st.args else ()
             annots = st.annots
         else:
-            args = tuple(resolve(a, s, ev) for a in st.args)
+            args = tuple([a if a.inert else resolve(a, s, ev) for a in st.args])
             annots = _resolve_annots(st.annots, s, ev) if st.annots else ()
         ns = st.ns
         if ns is not None and not ns.ground:
@@ -161,7 +163,7 @@ def resolve(t: Term, s: Subst, ev: Evaluator | None = None) -> Term:
         return Struct(st.functor, args, annots, st.negated, ns, st.loc)
     if tt is ListTerm:
         lt: ListTerm = t  # type: ignore[assignment]
-        items = tuple(resolve(i, s, ev) for i in lt.items)
+        items = tuple([i if i.inert else resolve(i, s, ev) for i in lt.items])
         tail = resolve(lt.tail, s, ev) if lt.tail is not None else None
         return ListTerm(items, tail, lt.loc)
     if tt is BinOp:
@@ -389,11 +391,63 @@ def _unify_code(a: CodeTerm, b: CodeTerm, s: Subst, ev: Evaluator | None) -> boo
         body_b: tuple[Any, ...] = b.code
         if _has_body_var(body_a) or _has_body_var(body_b):
             return _unify_bodies(body_a, body_b, s, ev)
+    if type(a.code) is Plan and type(b.code) is Plan and (_open_plan(a.code) or _open_plan(b.code)):
+        return _unify_plans(a.code, b.code, s, ev)
     shape_a, terms_a = skeleton(a)
     shape_b, terms_b = skeleton(b)
     if shape_a != shape_b:
         return False
     return all(_unify(x, y, s, ev) for x, y in zip(terms_a, terms_b, strict=True))
+
+
+def _label_var(p: Plan) -> Var | None:
+    """The variable a plan term's label is (``@L`` in ``{@L +!g <- B}``)."""
+    label = p.label
+    if type(label) is Var:
+        return label
+    return None
+
+
+def _open_plan(p: Plan) -> bool:
+    """A plan pattern: its label, context or body is a variable (``{@L +!T : C <- B}``)."""
+    return (
+        _label_var(p) is not None
+        or type(p.context) is Var
+        or (len(p.body) == 1 and _body_var(p.body[0]) is not None)
+    )
+
+
+def _unify_plans(a: Plan, b: Plan, s: Subst, ev: Evaluator | None) -> bool:
+    """Plan terms as Jason's plan structures unify: label, trigger, context (``true`` when
+    none) and body, a variable in any of them standing for the other's (its label as a term
+    with its annotations)."""
+    if a.subplans or b.subplans or a.goal_condition is not None or b.goal_condition is not None:
+        return False
+    la, lb = _label_var(a), _label_var(b)
+    if la is not None or lb is not None:
+        if la is not None and lb is not None:
+            ok = _unify(la, lb, s, ev)
+        elif la is not None:
+            ok = type(b.label) is str and _unify(la, Struct(b.label, (), b.annots), s, ev)
+        else:
+            assert lb is not None
+            ok = type(a.label) is str and _unify(Struct(a.label, (), a.annots), lb, s, ev)
+        if not ok:
+            return False
+    elif (
+        a.label != b.label
+        or len(a.annots) != len(b.annots)
+        or not all(_unify(x, y, s, ev) for x, y in zip(a.annots, b.annots, strict=True))
+    ):
+        return False
+    if not _unify_code(CodeTerm(a.trigger), CodeTerm(b.trigger), s, ev):
+        return False
+    true = Struct("true")
+    ca = a.context if a.context is not None else true
+    cb = b.context if b.context is not None else true
+    if not _unify(ca, cb, s, ev):
+        return False
+    return _unify_code(CodeTerm(a.body), CodeTerm(b.body), s, ev)
 
 
 def _body_var(f: Any) -> Var | None:
@@ -725,8 +779,17 @@ def substitute(t: Term, mapping: dict[str, Term]) -> Term:
 
 
 def resolve_code(t: CodeTerm, s: Subst, ev: Evaluator | None) -> CodeTerm:
-    """The plan term ``t`` with every term in it instantiated under ``s``."""
-    return map_code(t, lambda x: resolve(x, s, ev))
+    """The plan term ``t`` with every term in it instantiated under ``s``. A term whose
+    arithmetic fails is instantiated without evaluating it: a plan term is code, run later
+    (``{+!g <- math.median([a])}`` is a plan whose body fails, not an error now)."""
+    return map_code(t, lambda x: _resolve_in_code(x, s, ev))
+
+
+def _resolve_in_code(t: Term, s: Subst, ev: Evaluator | None) -> Term:
+    try:
+        return resolve(t, s, ev)
+    except ReasoningError:
+        return resolve(t, s, None)
 
 
 def substitute_code(t: CodeTerm, mapping: dict[str, Term]) -> CodeTerm:
@@ -738,11 +801,15 @@ def settle(s: Subst, q: Evaluator | None) -> Subst:
     """Keep a plan's substitution canonical after a query: bindings of the query's own
     (renamed-apart) variables are folded into the plan's, and any such variable still unbound
     is renamed ``#n`` after the variables the plan already knows."""
-    if not any(k[0] == FRESH and k[1] == "r" for k in s) and not any(
-        not v.ground and any(n[0] == FRESH and n[1] == "r" for n in free_vars(v))
-        for v in s.values()
-    ):
-        return s  # (a rule's answer binds only the query's variables, maybe to renamed ones)
+    for k in s:  # (loops, not any(): this runs for every applicable plan's answer)
+        if k[0] == FRESH and k[1] == "r":
+            break
+    else:
+        for v in s.values():
+            if not v.ground and any(n[0] == FRESH and n[1] == "r" for n in free_vars(v)):
+                break
+        else:
+            return s  # (a rule's answer binds only the query's variables, maybe to renamed ones)
     out: Subst = {}
     for k, v in s.items():
         if k[0] == FRESH and k[1] == "r":

@@ -12,6 +12,7 @@ from agentbox.semantics.logic import solve_first
 from agentbox.semantics.state import Intention, Waiting
 from agentbox.semantics.step import WAKE, Step
 from agentbox.semantics.terms import Subst, resolve, settle, unify
+from agentbox.semantics.timers import AT, fire
 
 __all__ = ["atomic_blocked", "can_sleep", "start_cycle", "wake"]
 
@@ -44,6 +45,13 @@ def wake(step: Step) -> None:
     for w in step.waiting:
         i = w.intention
         reason = w.reason
+        if reason == AT:  # a timer of .at: its event, when the time has come
+            if w.until <= step.clock:
+                step.events += (fire(w),)
+                woke = True
+            else:
+                keep.append(w)
+            continue
         s: Subst | None = None
         try:
             if reason == "event":
@@ -123,4 +131,5 @@ def can_sleep(step: Step) -> bool:
         return False
     if not (step.events or step.running):
         return True
-    return any(w.intention.atomic for w in step.waiting)
+    waiting = step.waiting
+    return bool(waiting) and any(w.intention.atomic for w in waiting)

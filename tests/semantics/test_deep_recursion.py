@@ -18,11 +18,13 @@ import pytest
 from agentbox.lang.ast import Struct
 from agentbox.lang.parser import parse_program, parse_term
 from agentbox.lang.printer import format_term
-from agentbox.semantics.cycle import run_cycle
+from agentbox.semantics.cycle import reason, run_cycle
 from agentbox.semantics.errors import RecursionLimit
 from agentbox.semantics.loader import load_agent
 from agentbox.semantics.logic import DEFAULT_MAX_DEPTH, Query, solve, solve_first
 from agentbox.semantics.selection import JasonSelection
+from agentbox.semantics.state import Intention
+from agentbox.semantics.step import Step
 from agentbox.semantics.terms import resolve
 
 COUNT_DOWN = "count_down(0).\ncount_down(N) :- N > 0 & count_down(N - 1).\n"
@@ -169,6 +171,60 @@ def test_deep_plan_recursion_not_in_tail_position() -> None:
         "+!g(N) : N > 0 <- !g(N - 1); X = N.\n+!g(0) <- .print(bottom).\n"
     )
     assert outputs(src) == ["bottom", "done"]
+
+
+DEEP = (
+    "!start.\n+!start <- !g({n}); .print(done).\n"
+    "+!g(N) : N > 0 <- !g(N - 1); X = N.\n+!g(0) <- .print(bottom).\n"
+)
+
+
+def run_steps(src: str, limit: int) -> tuple[list[str], int, int]:
+    """Run ``src`` on one working step (as the runner does): what it printed, the cycles it
+    took and the deepest intention it had."""
+    step = Step.start(load_agent(parse_program(src, "test.asl"), "ag"))
+    selection = JasonSelection()
+    out: list[str] = []
+    deepest = 0
+    for cycles in range(limit):
+        if not (step.events or step.running):
+            return out, cycles, deepest
+        step.next_cycle()
+        reason(step, selection)
+        out.extend(step.outputs)
+        for i in step.running:
+            deepest = max(deepest, i.depth)
+    raise AssertionError(f"not done in {limit} cycles")
+
+
+def test_plan_recursion_100000_deep_not_in_tail_position() -> None:
+    # Jason keeps an intention as a stack of intended means (jason/asSemantics/Intention.java:
+    # push and pop on a linked list); here a persistent chain, so each push and each pop is
+    # O(1) and the whole run is linear (it was quadratic with stacks copied on each push).
+    n = 100_000
+    out, cycles, deepest = run_steps(DEEP.format(n=n), limit=4 * n)
+    assert out == ["bottom", "done"]
+    # !start and the n plans of !g(N) with N > 0 (!g(0) prints and is done in its cycle)
+    assert deepest == n + 1
+    assert cycles <= 2 * n + 10  # one cycle to post each goal, one to finish each plan
+
+
+def test_an_intention_stack_shares_what_lies_below_its_top() -> None:
+    state = load_agent(parse_program(DEEP.format(n=3), "test.asl"), "ag")
+    for _ in range(6):
+        _, state = run_cycle(state, JasonSelection())
+    (i,) = state.intentions()
+    assert i.depth == 3 and len(i.ims) == 3
+    im = i.top
+    pushed = i.push(im)
+    assert pushed.frames is not None and pushed.frames.below is i.frames
+    replaced = i.replace_top(im)
+    assert replaced.frames is not None and i.frames is not None
+    assert replaced.frames.below is i.frames.below
+    # equal to the same stack built from a tuple, and hashed alike
+    rebuilt = Intention(i.iid, i.ims)
+    assert rebuilt == i and hash(rebuilt) == hash(i) and rebuilt.frames is not i.frames
+    assert Intention(i.iid, i.ims[:-1]) != i and replaced == i
 
 
 def test_a_literal_struct_is_answered_by_a_fact_before_the_rules() -> None:
