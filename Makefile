@@ -7,25 +7,36 @@ VENV    := .venv
 BIN     := $(VENV)/bin
 STAMP   := $(VENV)/.installed-stamp
 # Debian packages the tests need: the command each provides, then the package name.
-DEB_TOOLS := spin:spin chromium:chromium chromedriver:chromium-driver
+DEB_TOOLS := spin:spin chromium:chromium chromedriver:chromium-driver rosmaster:python3-rosmaster
+# Debian Python modules the ROS 1 tests need (for the system python3): module, then package.
+DEB_PY := rospy:python3-rospy std_msgs:python3-std-msgs geometry_msgs:python3-geometry-msgs nav_msgs:python3-nav-msgs sensor_msgs:python3-sensor-msgs
 
-.PHONY: demo test lint typecheck unit bench system-deps clean
+.PHONY: demo test lint typecheck unit bench system-deps clean tables bytecode
 
 # reinstall when the project's metadata or its set of packages changes
 $(STAMP): pyproject.toml $(wildcard agentbox/*/__init__.py checker/__init__.py checker/*/__init__.py)
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	$(BIN)/python -m pip install --quiet -e '.[dev,ros,cluster]'
 	touch $(STAMP)
 
-demo: $(STAMP)
+demo: bytecode
 	$(BIN)/agentbox run models/grid --scenario paper
+
+# compiled modules written ahead, so that each `agentbox` start reads them even where Python is
+# told not to write any (PYTHONDONTWRITEBYTECODE): start-up 0.1 s instead of 0.3 s
+bytecode: $(STAMP)
+	@$(BIN)/python -m compileall -q agentbox checker >/dev/null
 
 system-deps:
 	@missing=""; \
 	for pair in $(DEB_TOOLS); do \
 	  cmd=$${pair%%:*}; pkg=$${pair#*:}; \
 	  command -v $$cmd >/dev/null 2>&1 || missing="$$missing $$pkg"; \
+	done; \
+	for pair in $(DEB_PY); do \
+	  mod=$${pair%%:*}; pkg=$${pair#*:}; \
+	  /usr/bin/python3 -c "import $$mod" >/dev/null 2>&1 || missing="$$missing $$pkg"; \
 	done; \
 	if [ -n "$$missing" ]; then \
 	  echo "installing Debian packages:$$missing"; \
@@ -35,18 +46,26 @@ system-deps:
 	fi
 
 lint: $(STAMP)
-	$(BIN)/ruff check agentbox checker tests benchmarks models examples
-	$(BIN)/ruff format --check agentbox checker tests benchmarks models examples
+	$(BIN)/ruff check agentbox checker tests benchmarks models examples docs/examples tools
+	$(BIN)/ruff format --check agentbox checker tests benchmarks models examples docs/examples tools
 
 typecheck: $(STAMP)
 	$(BIN)/mypy agentbox checker models/grid/model.py examples/authors/navigator_world.py
+	@# each model folder on its own: mypy refuses two modules both named model
+	$(BIN)/mypy models/car/model.py models/car/actions.py
+	$(BIN)/mypy models/mail/model.py
+	$(BIN)/mypy docs/examples/corridor/model.py
 
-unit: $(STAMP) system-deps
+unit: bytecode system-deps
 	$(BIN)/pytest
 
 test: lint typecheck unit
 
-bench: $(STAMP)
+# the grammar's parse tables shipped in the package (after editing agentbox/lang/grammar.lark)
+tables: $(STAMP)
+	$(BIN)/python -m agentbox.lang.tables
+
+bench: bytecode
 	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b; done
 
 clean:

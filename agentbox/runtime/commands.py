@@ -9,6 +9,8 @@ from typing import TextIO
 
 from agentbox.errors import BadInput
 from agentbox.runtime.models import run_model
+from agentbox.runtime.platform import attach_platform
+from agentbox.runtime.profile import Profile
 from agentbox.runtime.project import ProjectError, load_project
 from agentbox.runtime.runner import Runner, RunOptions
 from agentbox.runtime.trace import trace_document, write_trace
@@ -55,21 +57,28 @@ def run_command(
     verbose: bool = False,
     trace_file: str | None = None,
     asynchronous: bool = False,
-    grid: bool = True,
+    world: bool = True,
     include_path: list[str] | None = None,
+    agent_file: str | None = None,
     stats: bool = False,
+    quiet: bool = False,
+    profile_file: str | None = None,
     out: TextIO | None = None,
     err: TextIO | None = None,
 ) -> int:
     """Run and return the exit status (0 normal end, 1 an unhandled error in an agent or the
-    environment). Bad input raises an exception the CLI reports with status 2."""
+    environment). Bad input raises an exception the CLI reports with status 2. ``quiet``: a
+    model folder's run shows only the agent's own output (see ``run_model``).
+    ``profile_file``: write the reasoning profile's plot there (an SVG) and its table to
+    ``err`` (agentbox.runtime.profile)."""
     out = out or sys.stdout
     err = err or sys.stderr
     sel = chosen_selection(selection)
     if trace_file:
         check_trace_file(trace_file)
+    profile = Profile(" ".join(targets)) if profile_file else None
     if len(targets) == 1 and (Path(targets[0]) / "model.py").is_file():
-        return run_model(
+        code = run_model(
             Path(targets[0]),
             scenario=scenario,
             selection=sel,
@@ -79,12 +88,21 @@ def run_command(
             verbose=verbose,
             trace_file=trace_file,
             asynchronous=asynchronous,
-            grid=grid,
+            world=world,
+            quiet=quiet,
+            profile=profile,
+            agent_file=agent_file,
+            include_path=include_path or (),
             out=out,
             err=err,
         )
+        if profile is not None and profile_file:
+            write_profile(profile, profile_file, err)
+        return code
     if scenario is not None:
         raise BadInput("--scenario is for model folders")
+    if agent_file is not None:
+        raise BadInput("--agent is for model folders (otherwise name the agent files as targets)")
     try:
         project = load_project(targets, env_spec, sel, include_path)
     except ProjectError as e:
@@ -98,8 +116,10 @@ def run_command(
         verbose=verbose,
         asynchronous=asynchronous,
         trace=trace,
+        profile=profile,
     )
     runner = Runner(project.agents, project.env, options, out, err)
+    attach_platform(runner, project.source_paths, sel)
     if verbose:
         for a in project.agents:
             err.write(f"[{a.name}] selection: {a.selection.name}\n")
@@ -119,4 +139,16 @@ def run_command(
             trace_file,
             trace_document("run", project.description, [a.name for a in project.agents], trace),
         )
+    if profile is not None and profile_file:
+        write_profile(profile, profile_file, err)
     return 1 if result.failed else 0
+
+
+def write_profile(profile: Profile, path: str, err: TextIO) -> None:
+    """The profile's table on ``err`` and its plot in ``path`` (an SVG)."""
+    err.write("reasoning profile (per cycle):\n" + profile.table())
+    try:
+        Path(path).write_text(profile.svg(), encoding="utf-8")
+    except OSError as e:
+        raise BadInput(f"cannot write the profile plot {path}: {e.strerror}") from None
+    err.write(f"profile plot: {path}\n")

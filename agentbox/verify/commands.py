@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import json
 import sys
 from pathlib import Path
@@ -11,28 +12,38 @@ from agentbox.errors import BadInput
 from agentbox.runtime.commands import chosen_selection
 from agentbox.runtime.models import Model, ModelError, load_model
 from agentbox.runtime.trace import write_trace
-from agentbox.verify.checking import Verification, check_property
+from agentbox.verify.checking import Verification, check_property, prepare, unknown_atoms
 from agentbox.verify.explain import explain, format_steps
 from agentbox.verify.html import write_viewer
 from agentbox.verify.properties import Property, PropertyFileError, expand, load_properties
+from agentbox.verify.vacuity import AtomWatch
 from checker import Fairness, LTLSyntaxError, ProgressInfo, UnknownAtom, Verdict, parse
+from checker.checkpoint import CheckpointError, fix_hash_seed, seed_in
+from checker.cluster import ClusterError
 from checker.ltl.syntax import atoms as formula_atoms
+from checker.monitor import default_memory_limit_mb, parse_size
+from checker.parallel import Distribution
 from checker.props import PropertyError
 
-__all__ = ["EXIT_HOLDS", "EXIT_INCOMPLETE", "EXIT_VIOLATED", "check_command", "find_properties"]
+__all__ = [
+    "EXIT_HOLDS",
+    "EXIT_INCOMPLETE",
+    "EXIT_INTERRUPTED",
+    "EXIT_VIOLATED",
+    "check_command",
+    "find_properties",
+]
 
-EXIT_HOLDS, EXIT_VIOLATED, EXIT_INCOMPLETE = 0, 1, 3
+EXIT_HOLDS, EXIT_VIOLATED, EXIT_INCOMPLETE, EXIT_INTERRUPTED = 0, 1, 3, 130
 
 
 def find_properties(model: Model) -> Path | None:
-    """The model's ``.props`` file: ``properties/NAME.props`` beside the models folder, or in
-    the working directory's ``properties/``."""
-    name = f"{model.name}.props"
-    for base in (model.folder.resolve().parent.parent, Path.cwd()):
-        candidate = base / "properties" / name
-        if candidate.is_file():
-            return candidate
-    return None
+    """The model's ``.props`` file: ``NAME.props`` in the model folder, or the folder's only
+    ``.props`` file (a folder copied under another name); None when there is none."""
+    if model.props_file.is_file():
+        return model.props_file
+    found = sorted(model.folder.glob("*.props"))
+    return found[0] if len(found) == 1 else None
 
 
 def _chosen(
@@ -61,7 +72,7 @@ def _chosen(
     path = Path(props_file) if props_file else find_properties(model)
     if path is None:
         raise BadInput(
-            f"{model.folder}: no properties/{model.name}.props found; give --props FILE or --ltl FORMULA"
+            f"{model.folder}: no {model.name}.props in the folder; give --props FILE or --ltl FORMULA"
         )
     library = load_properties(path)
     if every or not names:
@@ -70,6 +81,8 @@ def _chosen(
                 "choose what to check: --property NAME (repeatable), --all or --ltl FORMULA"
             )
         chosen = library
+        if not chosen:
+            raise BadInput(f"{path}: the file defines no property")
     else:
         known = {p.name: p for p in library}
         chosen = []
@@ -99,23 +112,42 @@ def check_command(
     intentions: str = "selection",
     max_states: int | None = None,
     time_limit: float | None = None,
+    memory_limit: str | float | None = None,
     as_json: bool = False,
     trace_file: str | None = None,
     html_file: str | None = None,
     world: bool = True,
     progress: bool = True,
+    workers: int = 1,
+    cluster: str | None = None,
+    checkpoint: str | None = None,
+    checkpoint_every: float = 60.0,
+    resume: str | None = None,
+    fingerprints: bool = False,
+    agent_file: str | None = None,
+    include_path: list[str] | None = None,
+    reduction: bool = False,
+    random_walks: int | None = None,
+    walk_depth: int = 100,
+    seed: int = 0,
     out: TextIO | None = None,
     err: TextIO | None = None,
 ) -> int:
     """Check properties and report; the exit status (0 all hold, 1 some violated, 3 some
-    incomplete and none violated). Bad input raises :class:`BadInput`."""
+    incomplete and none violated, 130 interrupted). Bad input raises :class:`BadInput`.
+
+    ``memory_limit`` is a size (``8G``, ``500M``) or a number of MB; by default a share of the
+    memory available at start (`checker.monitor.default_memory_limit_mb`). Each property's
+    row is printed as soon as it is checked; Ctrl-C keeps the rows printed so far and reports
+    them (and their counterexamples) before exiting with 130."""
     out = out or sys.stdout
     err = err or sys.stderr
+    memory_mb = _memory_limit(memory_limit)
     for f in (trace_file, html_file):
-        if f is not None and not Path(f).resolve().parent.is_dir():
-            raise BadInput(f"{f}: the folder does not exist")
+        if f is not None:
+            writable(f)  # before the search, not after it
     try:
-        model = load_model(target)
+        model = load_model(target, agent_file, include_path or ())
         chosen_scenario = model.scenario(scenario)
     except ModelError as e:
         raise BadInput(str(e)) from None
@@ -125,10 +157,25 @@ def check_command(
     scenario_name = str(getattr(chosen_scenario, "name", scenario))
     sel = chosen_selection(selection)
     runs: list[Verification] = []
-    for prop in props:
-        try:
-            runs.append(
-                check_property(
+    table = None if as_json else _Table(props, target, scenario_name, out)
+
+    warned: set[str] = set()
+
+    def warn(message: str) -> None:  # once per kind of growth, not once per property
+        kind = message.split(" (")[0]
+        if kind not in warned:
+            warned.add(kind)
+            err.write(message + "\n")
+            err.flush()
+
+    bad = unknown_atoms(model, chosen_scenario, props, selection=sel)
+    if bad is not None:  # before any search: a misspelt name would make a property vacuous
+        raise BadInput(f"{_where(bad[0])}: {bad[1]}")
+    interrupted = False
+    try:
+        for prop in props:
+            try:
+                v = check_property(
                     model,
                     chosen_scenario,
                     prop,
@@ -136,29 +183,152 @@ def check_command(
                     intentions_any=intentions == "any",
                     max_states=max_states,
                     time_limit=time_limit,
+                    memory_limit_mb=memory_mb,
                     progress=_progress(prop.name, err) if progress else False,
+                    warn=warn,
+                    distribution=_distribution(
+                        target,
+                        scenario,
+                        prop,
+                        selection,
+                        intentions == "any",
+                        workers,
+                        cluster,
+                        checkpoint,
+                        checkpoint_every,
+                        resume,
+                        reduction,
+                    ),
+                    store="fingerprint" if fingerprints else "full",
+                    reduction=reduction,
+                    random_walks=random_walks,
+                    walk_depth=walk_depth,
+                    seed=seed,
                 )
-            )
-        except UnknownAtom as e:
-            raise BadInput(f"{prop.location}: {prop.name}: {e}") from None
-        except (LTLSyntaxError, PropertyError) as e:
-            raise BadInput(f"{prop.location}: {prop.name}: {e}") from None
+            except (UnknownAtom, LTLSyntaxError, PropertyError) as e:
+                raise BadInput(f"{_where(prop)}: {e}") from None
+            except (CheckpointError, ClusterError) as e:
+                raise BadInput(str(e)) from None
+            runs.append(v)
+            if table is not None:
+                table.row(v)
+    except KeyboardInterrupt:
+        interrupted = True
     documents = {
-        v.property.name: _document(v, target, scenario_name, scenario)
+        v.property.name: {**_document(v, target, scenario_name, scenario), **model.origin()}
         for v in runs
         if v.result.trace is not None
     }
     if as_json:
-        out.write(json.dumps(_json(runs, documents, target, scenario_name), indent=1) + "\n")
-    else:
-        _report(runs, documents, target, scenario_name, world, out)
+        doc = _json(runs, documents, target, scenario_name)
+        doc["interrupted"] = interrupted
+        out.write(json.dumps(doc, indent=1) + "\n")
+    elif table is not None:
+        table.summary(runs, interrupted)
+        _counterexamples(runs, documents, world, out)
     _write_files(runs, documents, trace_file, html_file, err)
     verdicts = {v.result.verdict for v in runs}
+    if interrupted:
+        return EXIT_INTERRUPTED
     if Verdict.VIOLATED in verdicts:
         return EXIT_VIOLATED
     if Verdict.INCOMPLETE in verdicts:
         return EXIT_INCOMPLETE
     return EXIT_HOLDS
+
+
+def _distribution(
+    target: str,
+    scenario: str | None,
+    prop: Property,
+    selection: str | None,
+    intentions_any: bool,
+    workers: int,
+    cluster: str | None,
+    checkpoint: str | None,
+    every: float,
+    resume: str | None,
+    reduction: bool,
+) -> Distribution | None:
+    """How to spread the search of `prop` (None: one process, as usual); checkpoints of each
+    property go to a folder of its own."""
+    if workers == 1 and cluster is None and checkpoint is None and resume is None:
+        return None
+    factory = None
+    if cluster is not None:
+        factory = functools.partial(
+            worker_system, target, scenario, prop, selection, intentions_any, reduction
+        )
+    return Distribution(
+        workers=workers if cluster is None or workers > 1 else 0,
+        cluster=cluster,
+        factory=factory,
+        checkpoint=str(Path(checkpoint) / prop.name) if checkpoint is not None else None,
+        resume=str(Path(resume) / prop.name) if resume is not None else None,
+        checkpoint_every=every,
+        key=f"{target} {scenario or ''} {prop.name}: {prop.expanded()}",
+    )
+
+
+def worker_system(
+    target: str,
+    scenario: str | None,
+    prop: Property,
+    selection: str | None,
+    intentions_any: bool,
+    reduction: bool = False,
+) -> AtomWatch:
+    """The system of `check_property` rebuilt from the model's folder (in a cluster worker)."""
+    model = load_model(target)
+    return prepare(
+        model,
+        model.scenario(scenario),
+        prop,
+        selection=chosen_selection(selection),
+        intentions_any=intentions_any,
+        reduction=reduction,
+    ).seen
+
+
+def with_hash_seed(resume: str | None) -> None:
+    """Re-run this command under a fixed hash seed unless it has one: checkpoints store
+    fingerprints, which are hashes (a resumed check takes the seed of its checkpoint)."""
+    wanted = None
+    if resume is not None:
+        for meta in sorted(Path(resume).glob("*/meta.json")):
+            wanted = seed_in(meta.parent)
+            break
+    fix_hash_seed(wanted)
+
+
+def _memory_limit(limit: str | float | None) -> float | None:
+    """The memory limit in MB: a size as written, a number of MB, or the default."""
+    if limit is None:
+        return default_memory_limit_mb()
+    if isinstance(limit, str):
+        try:
+            return parse_size(limit)
+        except ValueError as e:
+            raise BadInput(f"--memory-limit: {e}") from None
+    if limit <= 0:
+        raise BadInput("--memory-limit: the memory size must be more than 0")
+    return float(limit)
+
+
+def writable(file: str) -> None:
+    """Raise :class:`BadInput` unless ``file`` can be written (tried: permissions, read-only
+    file systems and folders that do not exist), leaving no file behind."""
+    p = Path(file)
+    if not p.resolve().parent.is_dir():
+        raise BadInput(f"{file}: the folder does not exist")
+    existed = p.exists()
+    try:
+        with open(p, "a", encoding="utf-8"):
+            pass
+    except OSError as e:
+        raise BadInput(f"{file}: cannot write it ({e.strerror})") from None
+    if not existed:
+        p.unlink()
 
 
 def _progress(name: str, err: TextIO) -> Any:
@@ -191,46 +361,72 @@ def _document(v: Verification, target: str, scenario: str, source: str | None) -
     return doc
 
 
-def _report(
-    runs: list[Verification],
-    documents: dict[str, dict[str, Any]],
-    target: str,
-    scenario: str,
-    world: bool,
-    out: TextIO,
-) -> None:
-    from rich import box
-    from rich.console import Console
-    from rich.table import Table
+class _Table:
+    """The table of verdicts, printed a row at a time as each property is checked (and
+    flushed), its header with the first row; a property's reason for being incomplete goes
+    at the end of its row, so that the columns stay aligned."""
 
-    console = Console(file=out, width=110, highlight=False, force_terminal=False, color_system=None)
-    intentions = (
-        "every schedule" if runs and runs[0].system.intentions_any else "the selection's schedule"
-    )
-    selection = runs[0].system.base_selection.name if runs else ""
-    console.print(
-        f"{target}, scenario {scenario}: {len(runs)} propert{'y' if len(runs) == 1 else 'ies'} "
-        f"({selection} selection, {intentions})"
-    )
-    table = Table(box=box.SIMPLE_HEAD, show_edge=False, pad_edge=False)
-    for col, justify in (
-        ("property", "left"),
-        ("verdict", "left"),
-        ("states", "right"),
-        ("transitions", "right"),
-        ("time", "right"),
-    ):
-        table.add_column(col, justify=justify)  # type: ignore[arg-type]
-    for v in runs:
+    def __init__(self, props: list[Property], target: str, scenario: str, out: TextIO) -> None:
+        self.count = len(props)
+        self.target = target
+        self.scenario = scenario
+        self.out = out
+        self.width = max([len("property"), *(len(p.name) for p in props)])
+        self.started = False
+
+    def _line(self, name: str, verdict: str, states: str, transitions: str, time: str) -> str:
+        return f"{name:<{self.width}}   {verdict:<10}   {states:>9}   {transitions:>11}   {time:>9}"
+
+    def row(self, v: Verification) -> None:
+        out = self.out
+        if not self.started:
+            self.started = True
+            intentions = "every schedule" if v.system.intentions_any else "the selection's schedule"
+            n = self.count
+            out.write(
+                f"{self.target}, scenario {self.scenario}: {n} propert{'y' if n == 1 else 'ies'} "
+                f"({v.system.base_selection.name} selection, {intentions})\n"
+            )
+            head = self._line("property", "verdict", "states", "transitions", "time")
+            out.write(head + "\n" + "─" * len(head) + "\n")
         r = v.result
-        verdict = str(r.verdict)
-        if r.reason:
-            verdict += f" ({r.reason})"
-        table.add_row(
-            v.property.name, verdict, f"{r.states:,}", f"{r.transitions:,}", f"{r.seconds:.2f} s"
+        line = self._line(
+            v.property.name,
+            verdict_text(v),
+            f"{r.states:,}",
+            f"{r.transitions:,}",
+            f"{r.seconds:.2f} s",
         )
-    console.print(table)
+        if r.reason:
+            line += f"   ({r.reason})"
+        if v.vacuous:
+            line += "   (holds vacuously: see below)"
+        out.write(line + "\n")
+        out.flush()
+
+    def summary(self, runs: list[Verification], interrupted: bool) -> None:
+        counts: dict[str, int] = {}
+        for v in runs:
+            key = {"holds": "hold"}.get(verdict_text(v), verdict_text(v))
+            counts[key] = counts.get(key, 0) + 1
+        tally = ", ".join(f"{n} {what}" for what, n in counts.items()) or "none checked"
+        if interrupted:
+            line = f"interrupted after {len(runs)} of {self.count} properties: {tally}"
+        else:
+            line = f"{len(runs)} propert{'y' if len(runs) == 1 else 'ies'}: {tally}"
+        self.out.write(line + "\n")
+        self.out.flush()
+
+
+def _counterexamples(
+    runs: list[Verification], documents: dict[str, dict[str, Any]], world: bool, out: TextIO
+) -> None:
     for v in runs:
+        if v.vacuous:
+            out.write(
+                f"\nwarning: {v.property.name} holds vacuously: {v.vacuous}\n"
+                f"  {v.property.formula}\n"
+            )
         doc = documents.get(v.property.name)
         if doc is None:
             continue
@@ -240,6 +436,17 @@ def _report(
         out.write(f"  {v.property.formula}\n")
         out.write(f"Counterexample, {kind}, {len(doc['steps'])} states:\n")
         out.write(format_steps(doc, world=world) + "\n")
+
+
+def _where(prop: Property) -> str:
+    """Where a property comes from, for messages: ``file:line: name``, or ``--ltl``."""
+    return "--ltl" if prop.location == "--ltl" else f"{prop.location}: {prop.name}"
+
+
+def verdict_text(v: Verification) -> str:
+    """The verdict as the table and the JSON give it: ``vacuous`` for a property that holds
+    vacuously (exit status 0, as holds), otherwise the checker's."""
+    return "vacuous" if v.vacuous else str(v.result.verdict)
 
 
 def _json(
@@ -260,6 +467,8 @@ def _json(
                     for k, val in v.result.to_json().items()
                     if k not in ("trace", "property")
                 },
+                "verdict": verdict_text(v),
+                "vacuity": v.vacuous,
                 "counterexample": documents.get(v.property.name),
             }
             for v in runs

@@ -21,7 +21,8 @@ from agentbox.runtime.agent import Agent
 from agentbox.runtime.environment import Environment
 from agentbox.runtime.models import Model, ModelError, load_model
 from agentbox.runtime.runner import Runner, RunOptions
-from agentbox.semantics.selection import Selection, selection_named
+from agentbox.runtime.trace import VERSION as TRACE_VERSION
+from agentbox.semantics.selection import SELECTIONS, Selection, selection_named
 from agentbox.semantics.step import Step, Transition
 from agentbox.verify.checking import build_system, checking_model
 from agentbox.verify.commands import read_trace
@@ -107,7 +108,11 @@ class _ForcedIntentions(Selection):
 
 def _load(doc: dict[str, Any]) -> tuple[Model, Any, Selection | None]:
     try:
-        model = load_model(str(doc["target"]))
+        agent = doc.get("agent_file")
+        include = doc.get("include_path") or []
+        if not (agent is None or isinstance(agent, str)) or not isinstance(include, list):
+            raise BadInput("the trace's agent_file or include_path is not a path")
+        model = load_model(str(doc["target"]), agent, [str(i) for i in include])
         scenario = model.scenario(doc.get("scenario_source") or doc.get("scenario"))
     except ModelError as e:
         raise BadInput(f"the trace's model: {e}") from None
@@ -207,24 +212,49 @@ def replay_in_checker(doc: dict[str, Any]) -> Replay:
     return Replay(len(steps), matched)
 
 
+def check_shape(path: str, doc: dict[str, Any]) -> None:
+    """Raise :class:`BadInput` for a trace whose version, steps or selection agentbox would
+    not have written: replaying it would prove nothing (or fail half way)."""
+    if doc.get("version") != TRACE_VERSION:
+        raise BadInput(
+            f"{path}: trace version {doc.get('version')!r}; this agentbox reads version {TRACE_VERSION}"
+        )
+    steps = doc.get("steps")
+    if not isinstance(steps, list) or not steps:
+        raise BadInput(f"{path}: the trace has no steps")
+    for n, step in enumerate(steps):
+        if not isinstance(step, dict):
+            raise BadInput(f"{path}: step {n} is {type(step).__name__}, not a step record")
+    selection = doc.get("selection")
+    if selection is not None and selection not in SELECTIONS:
+        raise BadInput(
+            f"{path}: unknown selection {selection!r} (the selections are: {', '.join(SELECTIONS)})"
+        )
+
+
 def replay_command(path: str, *, quiet: bool = False, out: TextIO | None = None) -> int:
     """``agentbox replay TRACE.json``: 0 when every step matches, 1 at the first that does not."""
 
     out = out or sys.stdout
     doc = read_trace(path)
+    check_shape(path, doc)
     kind = doc.get("kind")
-    if kind == "counterexample":
-        result = replay_on_runtime(doc)
-        where, what = "on the runtime", "the counterexample"
-    elif kind == "run":
-        if doc.get("scenario") is None:
-            raise BadInput(
-                f"{path}: a run of .asl files or a project cannot be replayed; only a model folder's run can"
-            )
-        result = replay_in_checker(doc)
-        where, what = "in the checker", "the run"
-    else:
-        raise BadInput(f"{path}: a trace of kind {kind!r} cannot be replayed")
+    try:
+        if kind == "counterexample":
+            result = replay_on_runtime(doc)
+            where, what = "on the runtime", "the counterexample"
+        elif kind == "run":
+            if doc.get("scenario") is None:
+                raise BadInput(
+                    f"{path}: a run of .asl files or a project cannot be replayed; only a model folder's run can"
+                )
+            result = replay_in_checker(doc)
+            where, what = "in the checker", "the run"
+        else:
+            raise BadInput(f"{path}: a trace of kind {kind!r} cannot be replayed")
+    except (KeyError, TypeError, ValueError, AttributeError, IndexError) as e:
+        # a field of a step that agentbox would not have written (edited by hand, truncated)
+        raise BadInput(f"{path}: not a trace agentbox wrote ({type(e).__name__}: {e})") from None
     if result.ok:
         out.write(f"replayed {what} {where}: all {result.steps} steps do the same actions\n")
         return 0
