@@ -11,7 +11,8 @@ import io
 import json
 import os
 import sys
-from typing import Any, NoReturn
+from collections.abc import Callable
+from typing import Any, NoReturn, TypeVar
 
 import click
 
@@ -56,6 +57,15 @@ class Place(click.Path):
 INCLUDE_FOLDER = Place("a folder to search for included files", file_okay=False)
 A_FILE = Place("a file", dir_okay=False)
 
+F = TypeVar("F", bound=Callable[..., Any])
+
+
+def include_path_option(text: str) -> Callable[[F], F]:
+    """``-I/--include-path DIR`` (repeatable), as every command that reads programs takes it."""
+    return click.option(
+        "-I", "--include-path", "include_path", multiple=True, type=INCLUDE_FOLDER, help=text
+    )
+
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(package_name="agentbox")
@@ -66,14 +76,7 @@ def cli() -> None:
 @cli.command()
 @click.argument("file", type=Place("an AgentSpeak file", dir_okay=False))
 @click.option("--json", "as_json", is_flag=True, help="Print the AST as JSON.")
-@click.option(
-    "-I",
-    "--include-path",
-    "include_path",
-    multiple=True,
-    type=INCLUDE_FOLDER,
-    help="Another directory to search for included files.",
-)
+@include_path_option("Another directory to search for included files.")
 @click.option("--quiet", "-q", is_flag=True, help="Print nothing: only check that FILE parses.")
 def parse(file: str, as_json: bool, include_path: tuple[str, ...], quiet: bool) -> None:
     """Parse FILE.asl and print it as canonical AgentSpeak (or as JSON).
@@ -152,14 +155,7 @@ def parse(file: str, as_json: bool, include_path: tuple[str, ...], quiet: bool) 
     "--no-world", is_flag=True, help="For a model folder: logs only, no drawing of the world."
 )
 @click.option("--no-grid", is_flag=True, hidden=True, deprecated="use --no-world")
-@click.option(
-    "-I",
-    "--include-path",
-    "include_path",
-    multiple=True,
-    type=INCLUDE_FOLDER,
-    help="Another directory to search for included files.",
-)
+@include_path_option("Another directory to search for included files.")
 @click.option(
     "--quiet",
     "-q",
@@ -380,14 +376,7 @@ def run(
     type=Place("a file", dir_okay=False),
     help="Check this agent program instead of the model folder's agent.asl.",
 )
-@click.option(
-    "-I",
-    "--include-path",
-    "include_path",
-    multiple=True,
-    type=INCLUDE_FOLDER,
-    help="Another directory to search for the agent's included files.",
-)
+@include_path_option("Another directory to search for the agent's included files.")
 @click.option("--quiet", "-q", is_flag=True, help="No progress lines on stderr.")
 def check(
     model: str,
@@ -501,14 +490,7 @@ def replay(trace: str, quiet: bool) -> None:
     type=A_FILE,
     help="Write the plan graph (trigger -> subgoals) as DOT.",
 )
-@click.option(
-    "-I",
-    "--include-path",
-    "include_path",
-    multiple=True,
-    type=INCLUDE_FOLDER,
-    help="Another directory to search for included files.",
-)
+@include_path_option("Another directory to search for included files.")
 @click.option("--quiet", "-q", is_flag=True, help="Print nothing: the exit status tells.")
 def lint(
     targets: tuple[str, ...],

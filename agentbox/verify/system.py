@@ -144,13 +144,13 @@ class _Categories:
         self.order = tuple(base.order) if isinstance(base, PrioritySelection) else DEFAULT_PRIORITY
         self.beliefs = agent.beliefs
         names = []
-        known = []  # the categories that name something, in priority order
-        for c in priority_order(agent.beliefs, self.order):
-            members = category_names(agent.beliefs, c, self.functor_only)
-            names.extend(members)
-            if members:
-                known.append(c)
-        self.known: tuple[str, ...] = tuple(known)
+        ranked = priority_order(agent.beliefs, self.order)
+        for c in ranked:
+            names.extend(category_names(agent.beliefs, c, self.functor_only))
+        # the names a property may use: every category the selection ranks (the framework's
+        # six, and any the agent declares), even one the agent gives no trigger (then simply
+        # never true of it); anything else is a misspelling
+        self.known: tuple[str, ...] = tuple(ranked)
         self.by_functor = all(type(n) is str for n in names)
         self.cache: dict[tuple[object, ...], str | None] = {}
 

@@ -94,16 +94,7 @@ def test_the_mutant_is_refuted_and_its_counterexample_replays(
     folder = build(mutant, tmp_path)
     model = load_model(folder)
     prop = PROPS[mutant.refuted_by]
-    try:
-        v = check_property(model, model.scenario("paper"), prop)
-    except Exception as e:  # the checker's UnknownAtom
-        # Without safety(obstacle) the agent has no safety category at all, and the checker
-        # refuses category(safety) as naming none of the agent's categories (a misspelt name
-        # would make the property hold vacuously): the fault, said before any state is explored.
-        assert mutant.name == "no-safety-obstacle", e
-        assert type(e).__name__ == "UnknownAtom"
-        assert "safety is not a category of the agent" in str(e)
-        return
+    v = check_property(model, model.scenario("paper"), prop)
     assert v.result.violated, f"{mutant.name} ({mutant.fault}) survives {prop.name}"
     assert v.result.trace is not None
     doc = explain(
