@@ -578,6 +578,12 @@ def lint(
     metavar="FILE.svg",
     help="The reasoning profile, as run --profile.",
 )
+@click.option(
+    "--quiet",
+    "-q",
+    is_flag=True,
+    help="Only the agent's own output: no notes on waiting for topics, no closing lines.",
+)
 def ros(
     target: str,
     version: str,
@@ -591,6 +597,7 @@ def ros(
     log_actions: bool,
     manifest: str | None,
     profile_file: str | None,
+    quiet: bool,
 ) -> None:
     """Run agents (AGENT.asl, PROJECT.mas2j or a model folder) with ROS topics as their
     environment: SAVI ROS BDI's perceptions, actions, inbox and outbox (std_msgs/String).
@@ -617,6 +624,7 @@ def ros(
             log_actions=log_actions,
             manifest=manifest,
             profile_file=profile_file,
+            quiet=quiet,
         )
     )
 

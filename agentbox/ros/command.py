@@ -8,6 +8,7 @@ mission's outcome as ``agentbox run`` does.
 
 from __future__ import annotations
 
+import io
 import signal
 import sys
 import time
@@ -76,17 +77,20 @@ def ros_command(
     log_actions: bool = False,
     manifest: str | None = None,
     profile_file: str | None = None,
+    quiet: bool = False,
     out: TextIO | None = None,
     err: TextIO | None = None,
 ) -> int:
     """Run ``target`` over ROS; the exit status as ``agentbox run``'s (model folders: 0 when
     the mission completed). ``manifest``: a TOML file mapping actions and percepts to topics
-    and message types (agentbox.ros.manifest) instead of SAVI's topics."""
+    and message types (agentbox.ros.manifest) instead of SAVI's topics. ``quiet``: only the
+    agents' own output (errors and the count of malformed messages are still reported)."""
     out = out or sys.stdout
     err = err or sys.stderr
 
     def log(text: str) -> None:
-        err.write(f"agentbox ros: {text}\n")
+        if not quiet:
+            err.write(f"agentbox ros: {text}\n")
 
     folder = Path(target)
     model_mode = (folder / "model.py").is_file()
@@ -194,7 +198,7 @@ def ros_command(
         return 1 if result.failed else 0
     if world.failure is not None:
         err.write(f"agentbox: {world.failure}\n")
-    return _report(world, agents[0], result, out)
+    return _report(world, agents[0], result, io.StringIO() if quiet else out)
 
 
 def _wait_ready(

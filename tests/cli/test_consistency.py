@@ -43,7 +43,7 @@ def test_every_help_lists_the_exit_statuses(command: str) -> None:
         assert "130 on Ctrl-C" in text
 
 
-@pytest.mark.parametrize("command", [c for c in COMMANDS if c != "ros"])
+@pytest.mark.parametrize("command", COMMANDS)
 def test_quiet_is_spelt_the_same_everywhere(command: str) -> None:
     assert "-q, --quiet" in help_of(command)
 

@@ -94,6 +94,16 @@ def test_the_asynchronous_grid_completes_its_mission(ros: tuple[int, dict[str, s
     assert text.strip().splitlines()[-1].split(", ")[1:-1] == expected
 
 
+def test_quiet_keeps_only_the_agents_own_output(ros2: dict[str, str]) -> None:
+    out, err = io.StringIO(), io.StringIO()
+    code = ros_command(
+        str(ROOT / "models/grid"), ros=2, scenario="paper", quiet=True, out=out, err=err
+    )
+    assert code == 0, out.getvalue() + err.getvalue()
+    assert "mission complete" not in out.getvalue()
+    assert "agentbox ros:" not in err.getvalue()
+
+
 def test_sigterm_stops_cleanly(ros2: dict[str, str], tmp_path: Path) -> None:
     asl = tmp_path / "robot.asl"
     asl.write_text(AGENT, encoding="utf-8")
