@@ -8,6 +8,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 PRINTED = HERE / "as_printed"
@@ -107,3 +109,23 @@ def test_model_folder_and_mas2j(tmp_path: Path) -> None:
     (tmp_path / "b.asl").write_text("+!h : helo <- .print(x).\n+!h.\n!h.\n")
     r = agentbox("lint", str(tmp_path / "p.mas2j"))
     assert "AB101 helo/0" in r.stdout and "did you mean hello?" in r.stdout
+
+
+# The warnings each shipped agent is known to have, each justified by a comment beside the plan
+# it is about; any other warning is a new defect (or a check that has gone wrong).
+SHIPPED = {
+    "models/grid": set(),
+    "models/car": {"AB304"},  # obstacle ranked as map (the box) and as safety (the car)
+    "models/mail": {"AB204", "AB301"},  # no drive(0) is ever adopted; Listing 25 as meant
+    "examples/hello.asl": {"AB204"},  # greeting/1 is a fact of the file
+    "docs/examples/corridor": set(),
+}
+
+
+@pytest.mark.parametrize("target", sorted(SHIPPED))
+def test_each_shipped_agent_has_only_its_justified_warnings(target: str) -> None:
+    r = agentbox("lint", target, "--json")
+    assert r.returncode in (0, 1), r.stderr
+    found = json.loads(r.stdout)["findings"]
+    warned = {f["code"] for f in found if f["severity"] != "info"}
+    assert warned == SHIPPED[target], [f for f in found if f["severity"] != "info"]
