@@ -8,6 +8,7 @@ The parser normalises some things (annotations sorted, ``-3`` folded into a numb
 from __future__ import annotations
 
 import string
+from typing import TypeVar
 
 from hypothesis import strategies as st
 
@@ -76,6 +77,9 @@ numbers = st.one_of(
 ).map(Number)
 
 
+T = TypeVar("T")
+
+
 def _writable(value: str) -> bool:
     """Whether a string literal can have ``value``: Jason's parser turns ``\\n`` and ``\\"``
     into a newline and a quote, and a string cannot end in a lone backslash or hold a CR."""
@@ -108,11 +112,25 @@ namespaces = st.one_of(
 )
 
 
+def opaque(strategy: st.SearchStrategy[T]) -> st.SearchStrategy[T]:
+    """``strategy`` under a short, fixed repr (``opaque_draw()``). When a filter rejects a draw,
+    hypothesis writes the filtered strategy's repr into its statistics, and the repr of a
+    recursive strategy holds every level of it: gigabytes, enough to run the test process out
+    of memory (``st.deferred`` does not help: its repr is its definition's, once drawn)."""
+
+    @st.composite
+    def opaque_draw(draw: st.DrawFn) -> T:
+        return draw(strategy)
+
+    return opaque_draw()
+
+
 def terms(max_leaves: int = 12) -> st.SearchStrategy[Term]:
     """Any term, expressions and plan terms included."""
     leaves: st.SearchStrategy[Term] = st.one_of(numbers, strings, _atoms(), _vars())
 
     def extend(children: st.SearchStrategy[Term]) -> st.SearchStrategy[Term]:
+        children = opaque(children)
         args = st.lists(children, max_size=3).map(tuple)
         annots = st.lists(children, max_size=2).map(sorted_annots)
         structs = st.builds(
@@ -147,7 +165,7 @@ def terms(max_leaves: int = 12) -> st.SearchStrategy[Term]:
             code_terms(children),
         )
 
-    return st.recursive(leaves, extend, max_leaves=max_leaves)
+    return opaque(st.recursive(leaves, extend, max_leaves=max_leaves))
 
 
 def literals(children: st.SearchStrategy[Term] | None = None) -> st.SearchStrategy[Term]:
@@ -365,7 +383,7 @@ def small_repr(strategy_fn):  # type: ignore[no-untyped-def]
     make reprs of hundreds of megabytes, which hypothesis computes for its database keys)."""
 
     def wrapped(*args, **kwargs):  # type: ignore[no-untyped-def]
-        return st.deferred(lambda: strategy_fn(*args, **kwargs))
+        return opaque(strategy_fn(*args, **kwargs))
 
     wrapped.__name__ = strategy_fn.__name__
     wrapped.__doc__ = strategy_fn.__doc__
