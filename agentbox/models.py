@@ -7,8 +7,9 @@ it: ``MODEL = CarModel``). Every method is a pure function of immutable, hashabl
 (frozen dataclasses, tuples): agentbox derives from this one class both the environment of
 ``agentbox run`` and the checking face of ``agentbox check``, so run and check cannot drift.
 
-A round, in a run and in a check alike: the agent perceives ``percepts(world)``, reasons, and
-each of its actions is ``execute``d; then the environment makes its own move, ``advance``.
+A round, in a run and in a check alike: the environment makes its own move, ``advance``; the
+agent perceives ``percepts(world)``, reads the ``messages(world)`` sent to it (a user
+interface's requests), reasons, and each of its actions is ``execute``d.
 A check also explores every labelled ``disturbances`` of the advanced world (a run never
 takes them, so runs are deterministic).
 
@@ -26,17 +27,22 @@ from pathlib import Path
 from typing import Any, ClassVar
 
 from agentbox.lang.ast import ListTerm, Number, String, Struct
+from agentbox.lang.printer import format_term
+from agentbox.semantics.messages import PERFORMATIVES
+from agentbox.semantics.state import Message
 
 __all__ = [
     "Action",
     "Effect",
     "History",
+    "Incoming",
     "Moment",
     "Outcome",
     "Proposition",
     "ScenarioError",
     "WorldModel",
     "contract_errors",
+    "delivered",
     "plain",
 ]
 
@@ -104,6 +110,42 @@ class Outcome:
 
     complete: bool
     summary: str
+
+
+@dataclass(frozen=True, slots=True)
+class Incoming:
+    """A message from outside the agents (a user, a user interface) to an agent: ``tell``,
+    ``untell``, ``achieve`` or ``unachieve`` with a ground literal, as ``.send`` would send it;
+    the agent sees its ``sender`` in the ``source`` annotation."""
+
+    sender: str
+    performative: str
+    content: Struct
+
+
+#: what a message from outside the agents may ask (a question would need an answer to no agent)
+FROM_OUTSIDE = PERFORMATIVES - {"askOne", "askAll", "askHow"}
+
+
+def delivered(agent: str, messages: Sequence[Incoming]) -> tuple[Message, ...]:
+    """A model's messages to ``agent`` as the agent receives them (identifiers ``ext1``,
+    ``ext2``... in the round's order); ValueError naming the first that is not a message
+    from outside (a performative it cannot use, content that is not a ground literal)."""
+    out = []
+    for k, m in enumerate(messages, 1):
+        if not isinstance(m, Incoming):
+            raise ValueError(f"messages() gave {m!r}, not an agentbox.models.Incoming")
+        if m.performative not in FROM_OUTSIDE:
+            known = ", ".join(sorted(FROM_OUTSIDE))
+            raise ValueError(
+                f"messages() gave the performative {m.performative!r}; a message from outside"
+                f" may be one of: {known}"
+            )
+        if not isinstance(m.content, Struct) or not m.content.ground:
+            shown = format_term(m.content) if isinstance(m.content, Struct) else repr(m.content)
+            raise ValueError(f"messages() gave content that is not a ground literal: {shown}")
+        out.append(Message(m.sender, agent, m.performative, m.content, f"ext{k}"))
+    return tuple(out)
 
 
 @dataclass(frozen=True)
@@ -202,6 +244,12 @@ class WorldModel(ABC):
     def execute(self, scenario: Any, world: Any, agent: str, action: Action) -> Effect:
         """``agent``'s action done in ``world``."""
 
+    def messages(self, scenario: Any, world: Any, agent: str) -> Sequence[Incoming]:
+        """The messages ``agent`` receives in the round it perceives ``world`` (a mission from
+        a user interface). Each is delivered once for each round it is returned in, so a world
+        holds a message for one round: ``advance`` takes it out again. Default: none."""
+        return ()
+
     def advance(self, scenario: Any, world: Any) -> Hashable:
         """The environment's own move once a round (scripted events, a time step), in a run and
         in a check; default: nothing changes."""
@@ -246,6 +294,7 @@ SIGNATURES: dict[str, str] = {
     "initial": "initial(scenario)",
     "percepts": "percepts(scenario, world, agent)",
     "execute": "execute(scenario, world, agent, action)",
+    "messages": "messages(scenario, world, agent)",
     "advance": "advance(scenario, world)",
     "disturbances": "disturbances(scenario, world)",
     "propositions": "propositions()",

@@ -103,6 +103,7 @@ class Bridge:
         self._snapshot: tuple[Struct, ...] | None = None
         self._snapshots = 0  # how many have been received
         self._inbox: list[Message] = []
+        self.inbox_taken = 0  # messages handed to the runner
         self.actions_sent = 0
         self._publish_outbox = transport.publisher(self.topics.outbox)
         transport.subscribe(self.topics.inbox, self._on_inbox)
@@ -147,6 +148,7 @@ class Bridge:
         """The messages received since the last call."""
         with self._lock:
             got, self._inbox = self._inbox, []
+        self.inbox_taken += len(got)
         return got
 
     def close(self) -> None:

@@ -146,7 +146,10 @@ def ros_command(
                 w = world
 
                 def finished() -> bool:
-                    return w.failure is not None or bool(w.env.finished())
+                    if w.failure is not None:
+                        return True
+                    # and every message the world sent has reached the runner
+                    return bool(w.env.finished()) and bridge.inbox_taken >= w.messages_sent
 
                 def acknowledged() -> int:
                     return w.acknowledged
@@ -218,6 +221,12 @@ def _wait_ready(
         world.topics.perceptions, max(0.0, end - time.monotonic())
     ):
         log("the world node reaches no subscriber yet: going on")
+    if (
+        world is not None
+        and world.sends_messages
+        and not world.transport.wait_connected(world.topics.inbox, max(0.0, end - time.monotonic()))
+    ):
+        log("nobody subscribes to the world node's inbox yet: going on")
     if not bridge.wait_snapshot(0, max(0.0, end - time.monotonic())):
         log(f"no perceptions within {timeout:g} s: going on without")
 

@@ -18,7 +18,13 @@ from typing import Any
 
 from agentbox.lang.ast import Struct
 from agentbox.ros.bridge import Bridge, Topics, Transport
-from agentbox.ros.formats import BROADCAST, Problems, format_perceptions, parse_action
+from agentbox.ros.formats import (
+    BROADCAST,
+    Problems,
+    format_message,
+    format_perceptions,
+    parse_action,
+)
 from agentbox.runtime.environment import Environment
 from agentbox.semantics.state import Message
 
@@ -97,8 +103,9 @@ class BridgeEnvironment(Environment):
 
 class WorldNode:
     """An environment as a ROS node, for one agent: every ``period`` seconds it executes the
-    actions received since the last tick (in order), runs ``update()`` and publishes the
-    agent's percepts."""
+    actions received since the last tick (in order), runs ``update()``, publishes the agent's
+    percepts and, on ``inbox``, the messages the environment sends (a model's user interface,
+    as the authors' UI node did)."""
 
     def __init__(
         self,
@@ -122,13 +129,21 @@ class WorldNode:
         self.refused = 0
         self.ticks = 0
         self.acknowledged = 0  # actions whose effect is in a published snapshot
+        self.messages_sent = 0
         self.failure: str | None = None
         self._queue: list[Struct] = []
         self._lock = threading.Lock()
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
         self._publish = transport.publisher(self.topics.perceptions)
+        self._messages: Callable[[], list[Message]] = getattr(env, "messages", list)
+        self._send = transport.publisher(self.topics.inbox) if hasattr(env, "messages") else None
         transport.subscribe(self.topics.actions, self._on_action)
+
+    @property
+    def sends_messages(self) -> bool:
+        """Whether the environment sends messages (on ``inbox``)."""
+        return self._send is not None
 
     def _on_action(self, text: str) -> None:
         action = parse_action(text, self.problems)
@@ -156,6 +171,10 @@ class WorldNode:
         if update is not None:
             update()
         self._publish(format_perceptions(self.env.percepts(self.agent)))
+        if self._send is not None and self.transport.connected(self.topics.inbox):
+            for m in self._messages():  # (held back until the agent's side subscribes)
+                self._send(format_message(m))
+                self.messages_sent += 1
         self.ticks += 1
         self.acknowledged += len(todo)
 

@@ -9,6 +9,7 @@ module loads a folder and derives from its model the environment of ``agentbox r
 
 from __future__ import annotations
 
+from collections import deque
 from collections.abc import Hashable, Sequence
 from pathlib import Path
 from types import ModuleType
@@ -26,15 +27,17 @@ from agentbox.models import (
     ScenarioError,
     WorldModel,
     contract_errors,
+    delivered,
 )
 from agentbox.runtime.agent import Agent
-from agentbox.runtime.environment import Environment
+from agentbox.runtime.environment import Environment, EnvironmentError
 from agentbox.runtime.profile import Profile
 from agentbox.runtime.pyfile import ACTIONS_FILE, PythonFileError, load_actions, load_python_file
 from agentbox.runtime.runner import Runner, RunOptions
 from agentbox.runtime.trace import trace_document, write_trace
 from agentbox.semantics.loader import load_agent
 from agentbox.semantics.selection import Selection, category_of
+from agentbox.semantics.state import Message
 from agentbox.semantics.step import Transition
 
 __all__ = ["Model", "ModelEnvironment", "ModelError", "load_model", "run_model"]
@@ -42,6 +45,7 @@ __all__ = ["Model", "ModelEnvironment", "ModelError", "load_model", "run_model"]
 MODEL_FILE = "model.py"
 AGENT_FILE = "agent.asl"
 SCENARIOS = "scenarios"
+ORBIT_LIMIT = 10_000  # rounds of advance alone a run looks ahead for a model's next message
 
 
 class ModelError(Exception):
@@ -110,9 +114,10 @@ class Model:
         )
         return Agent(state, selection)
 
-    def environment(self, scenario: Any) -> ModelEnvironment:
-        """The environment of ``agentbox run`` in ``scenario``."""
-        return ModelEnvironment(self.world, scenario)
+    def environment(self, scenario: Any, agents: Sequence[str] | None = None) -> ModelEnvironment:
+        """The environment of ``agentbox run`` in ``scenario``, for the agents named (by
+        default the domain agent, named after the folder)."""
+        return ModelEnvironment(self.world, scenario, (self.name,) if agents is None else agents)
 
 
 def _model_class(module: ModuleType, source: Path) -> type[WorldModel]:
@@ -178,9 +183,10 @@ class ModelEnvironment(Environment):
     action and each round's ``advance`` applied to it and remembered (for ``statistics``).
     A run never takes the model's disturbances."""
 
-    def __init__(self, model: WorldModel, scenario: Any) -> None:
+    def __init__(self, model: WorldModel, scenario: Any, agents: Sequence[str] = ()) -> None:
         self.model = model
         self.scenario = scenario
+        self.agents = tuple(agents)
         self.reset()
 
     def reset(self, seed: int | None = None) -> None:
@@ -188,9 +194,19 @@ class ModelEnvironment(Environment):
         self.start = self.world
         self.moments: list[Moment] = []
         self.last_note = ""
+        self.pending: deque[Message] = deque()  # sent, not yet read (a deque: thread-safe)
 
     def percepts(self, agent: str) -> Sequence[Struct]:
         return self.model.percepts(self.scenario, self.world, agent)
+
+    def messages(self) -> list[Message]:
+        """The messages the model sent since the last call: those of each world ``advance``
+        made (as a check delivers them), whatever the agents' pace (``--async``)."""
+        out = []
+        pending = self.pending
+        while pending:
+            out.append(pending.popleft())
+        return out
 
     def execute(self, agent: str, action: Struct) -> bool:
         done = Action.of(action)
@@ -206,8 +222,30 @@ class ModelEnvironment(Environment):
         self.world = self.model.advance(self.scenario, before)
         if self.world is not before:
             self.moments.append(Moment(before, self.world))
+        for agent in self.agents:
+            try:
+                sent = delivered(agent, self.model.messages(self.scenario, self.world, agent))
+            except ValueError as e:
+                raise EnvironmentError(f"the model's {e}") from None
+            self.pending.extend(sent)
 
     def finished(self) -> bool:
+        """Whether the world has nothing more to say on its own: no message waits to be read
+        and no world that ``advance`` alone leads to sends one (while one does, a run goes on
+        though its agents are idle: a user interface's next mission is still to come)."""
+        if self.pending:
+            return False
+        if not self.agents or type(self.model).messages is WorldModel.messages:
+            return True
+        seen = set()
+        world = self.world
+        for _ in range(ORBIT_LIMIT):
+            world = self.model.advance(self.scenario, world)
+            if world in seen:  # a fixed point or a cycle: nothing new comes
+                return True
+            seen.add(world)
+            if any(self.model.messages(self.scenario, world, a) for a in self.agents):
+                return False
         return True
 
     def render(self, beliefs: Sequence[Struct] | None = None) -> str:
@@ -254,6 +292,9 @@ class _Showing(Environment):
 
     def update(self) -> None:
         self.env.update()
+
+    def messages(self) -> list[Message]:
+        return self.env.messages()
 
     def finished(self) -> bool:
         return self.env.finished()

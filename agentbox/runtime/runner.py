@@ -30,9 +30,11 @@ Asynchronous: the environment runs in its own thread at its own rate and publish
 a snapshot of every agent's percepts; agents take the latest snapshot at the start of each
 cycle (all of one snapshot, never part of one) and queue their actions back to the
 environment's thread, which executes them and returns the results after the snapshot that
-follows them — the decoupling of the paper's SAVI ROS BDI node. An environment may bring
-messages from outside (``messages()``, read each round) and take those to agents not in the
-system (``send_remote(message)``): agentbox.ros does, over ROS topics.
+follows them — the decoupling of the paper's SAVI ROS BDI node.
+
+Either way, an environment may bring messages from outside the system (``messages()``, read
+once a round, after ``update``: a model's user interface, ROS's inbox) and take those to agents
+not in the system (``send_remote(message)``): agentbox.ros does, over ROS topics.
 
 Both run the same reasoning cycle as the checker.
 """
@@ -45,7 +47,7 @@ import sys
 import threading
 import time
 from collections import defaultdict
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Any, TextIO
@@ -167,6 +169,8 @@ class Runner:
     def _env(self, what: str, fn: Callable[..., Any], *args: Any) -> Any:
         try:
             return fn(*args)
+        except EnvironmentError:
+            raise  # already a one-line message
         except Exception as e:
             shown = ", ".join(format_term(a) if isinstance(a, Struct) else str(a) for a in args)
             raise EnvironmentError(
@@ -237,7 +241,7 @@ class Runner:
                 if m.receiver in self.by_name:
                     self._outbox[m.receiver].append(m)
         if options.verbose or self.observers or tracing:
-            self._report(agent, step.transition(), list(feedback), before)
+            self._report(agent, step.transition(), list(feedback), list(messages), before)
         self._steps += 1
         return step
 
@@ -246,6 +250,7 @@ class Runner:
         agent: Agent,
         t: Transition,
         feedback: list[tuple[int, bool, str]],
+        messages: list[Message],
         before: set[Struct] | None,
     ) -> None:
         if self.options.verbose:
@@ -266,6 +271,7 @@ class Runner:
                     percepts_added=sorted(now - before, key=format_term),
                     percepts_removed=sorted(before - now, key=format_term),
                     feedback=[(str(aid), ok) for aid, ok, _ in feedback],
+                    received=messages,
                     with_mind=self.options.trace_minds,
                 )
             )
@@ -303,6 +309,18 @@ class Runner:
             return
         self.inbox[m.receiver].append(m)
         self._wake(m.receiver)
+
+    def _receive(self, incoming: Callable[[], Iterable[Message]]) -> None:
+        """Messages from outside the system (a model's user interface, ROS's inbox) into their
+        receivers' mailboxes, read in this round; one to no agent here is reported."""
+        for m in self._env("messages", incoming):
+            if m.receiver not in self.by_name:
+                self.err.write(
+                    f"agentbox: a message from {m.sender} to {m.receiver}, who is not here\n"
+                )
+                continue
+            self.inbox[m.receiver].append(m)
+            self._wake(m.receiver)
 
     def _wake(self, name: str) -> None:
         """Something arrived for ``name``: it runs this round if its turn is still to come,
@@ -420,6 +438,7 @@ class Runner:
             update = None  # the default does nothing
         finished = getattr(env, "finished", None)
         perceivable = getattr(env, "perceivable", True)
+        incoming = getattr(env, "messages", None)
         limit = self.options.max_cycles
         agents = self.agents
         everyone = list(range(len(agents)))
@@ -436,6 +455,8 @@ class Runner:
                 return RunResult(rounds, "max-cycles", self.errors)
             if update is not None:
                 self._env("update", update)
+            if incoming is not None:
+                self._receive(incoming)
             if self._restless and not realtime:  # not quiet: the clock just ticks
                 self.clock += tick
             else:
@@ -636,9 +657,8 @@ class Runner:
                     return RunResult(rounds, "max-cycles", self.errors)
                 news.clear()
                 self._advance_clock(perceivable)
-                if incoming is not None:  # messages from outside (ROS's inbox)
-                    for m in incoming():
-                        self.inbox[m.receiver].append(m)
+                if incoming is not None:
+                    self._receive(incoming)
                 ran = False
                 for agent in self.agents:
                     name = agent.name

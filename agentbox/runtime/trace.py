@@ -2,8 +2,8 @@
 as JSON, in one schema (documented in ``docs/traces.md``).
 
 A trace is a list of steps; each step is one reasoning cycle of one agent, with what the
-environment did just before it (its outcome label, the percepts gained and lost, the results of
-the agent's earlier actions), what the cycle did (rules fired, the event selected and its
+environment did just before it (its outcome label, the percepts gained and lost, the messages
+read, the results of the agent's earlier actions), what the cycle did (rules fired, the event selected and its
 behaviour category, the plan chosen with its location, the intention run, the formula
 executed, actions, belief changes, messages, printed lines, failures) and, optionally, the
 agent's mind afterwards (beliefs, events, intentions). Counterexamples add the property's atoms
@@ -20,7 +20,7 @@ from typing import Any
 from agentbox.lang.ast import Deed, Struct, Term
 from agentbox.lang.printer import format_term, print_body, print_trigger
 from agentbox.semantics.selection import category_of
-from agentbox.semantics.state import AgentState, Intention
+from agentbox.semantics.state import AgentState, Intention, Message
 from agentbox.semantics.step import Transition
 
 __all__ = ["FORMAT", "VERSION", "mind", "step_record", "write_trace"]
@@ -85,6 +85,7 @@ def step_record(
     percepts_added: Sequence[Struct] = (),
     percepts_removed: Sequence[Struct] = (),
     feedback: Sequence[tuple[str, bool]] = (),
+    received: Sequence[Message] = (),
     with_mind: bool = True,
 ) -> dict[str, Any]:
     """One step of a trace."""
@@ -100,6 +101,10 @@ def step_record(
         "environment": environment,
         "percepts_added": [_t(p) for p in percepts_added],
         "percepts_removed": [_t(p) for p in percepts_removed],
+        "messages_received": [
+            {"from": m.sender, "performative": m.ilf, "content": _t(m.content), "id": m.msg_id}
+            for m in received
+        ],
         "feedback": [{"action": a, "ok": ok} for a, ok in feedback],
         "rules": list(t.rules),
         "event": print_trigger(event.trigger) if event is not None else None,

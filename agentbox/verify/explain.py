@@ -72,6 +72,7 @@ def explain(
                 percepts_added=gained,
                 percepts_removed=lost,
                 feedback=[(str(aid), ok) for aid, ok, _ in before.feedback],
+                received=succ.messages,
             )
             rec["label"] = succ.label
             rec["category"] = _category(system, succ)
@@ -192,6 +193,7 @@ def _quiet(rec: dict[str, Any], previous: dict[str, Any]) -> bool:
         or rec["beliefs_removed"]
         or rec["percepts_added"]
         or rec["percepts_removed"]
+        or rec.get("messages_received")
         or rec["failures"]
         or rec["messages_sent"]
         or rec["outputs"]
@@ -257,6 +259,8 @@ def format_steps(doc: dict[str, Any], *, world: bool = True, fold: bool = True) 
                 f"-{_bare(p)}" for p in rec["percepts_removed"]
             ]
             lines.append("  perceives  " + ", ".join(changes))
+        for m in rec.get("messages_received", ()):
+            lines.append(f"  receives   {m['performative']} {m['content']} from {m['from']}")
         if rec.get("event"):
             category = f" [{rec['category']}]" if rec.get("category") else ""
             unplanned = "" if rec.get("plan") else ", no applicable plan"

@@ -208,6 +208,7 @@ function show(i) {
   detail(dl, "environment", i === 0 ? "initial state" : s.environment);
   const bare = p => p.replace(/\[source\(percept\)\]$/, "");
   detail(dl, "perceives", s.percepts_added.map(p => "+" + bare(p)).concat(s.percepts_removed.map(p => "-" + bare(p))));
+  detail(dl, "receives", (s.messages_received || []).map(m => m.performative + " " + m.content + " from " + m.from));
   detail(dl, "event", s.event ? s.event + (s.category ? " [" + s.category + "]" : "") : null);
   const unifier = s.unifier ? Object.entries(s.unifier).map(([k, v]) => k + "=" + v).join(", ") : "";
   detail(dl, "plan", s.plan ? s.plan.label + " (" + s.plan.location + ")" + (unifier ? " with " + unifier : "") : null);

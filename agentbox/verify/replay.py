@@ -23,6 +23,7 @@ from agentbox.runtime.models import Model, ModelError, load_model
 from agentbox.runtime.runner import Runner, RunOptions
 from agentbox.runtime.trace import VERSION as TRACE_VERSION
 from agentbox.semantics.selection import SELECTIONS, Selection, selection_named
+from agentbox.semantics.state import Message
 from agentbox.semantics.step import Step, Transition
 from agentbox.verify.checking import build_system, checking_model
 from agentbox.verify.commands import read_trace
@@ -47,12 +48,14 @@ class Replay:
 class _Forced(Environment):
     """A checking model run by the runner, taking at each round the recorded outcome."""
 
-    def __init__(self, model: CheckingModel, outcomes: Sequence[str]) -> None:
+    def __init__(self, model: CheckingModel, outcomes: Sequence[str], agent: str) -> None:
         self.model = model
         self.outcomes = list(outcomes)
+        self.agent = agent
         self.round = 0
         self.world: Hashable = model.initial()
         self.problem: str | None = None
+        self.sent: tuple[Message, ...] = ()
 
     def update(self) -> None:
         if self.round >= len(self.outcomes):
@@ -63,6 +66,7 @@ class _Forced(Environment):
         for label, world in self.model.outcomes(self.world):
             if label == wanted:
                 self.world = world
+                self.sent = self.model.messages(world, self.agent)
                 return
         options = ", ".join(label for label, _ in self.model.outcomes(self.world))
         self.problem = (
@@ -72,6 +76,10 @@ class _Forced(Environment):
 
     def percepts(self, agent: str) -> list[Struct]:
         return list(self.model.percepts(self.world, agent))
+
+    def messages(self) -> tuple[Message, ...]:
+        sent, self.sent = self.sent, ()
+        return sent
 
     def execute(self, agent: str, action: Struct) -> bool:
         self.world, ok = self.model.execute(self.world, agent, action)
@@ -130,8 +138,8 @@ def replay_on_runtime(doc: dict[str, Any]) -> Replay:
     model, scenario, selection = _load(doc)
     steps = doc["steps"][1:]
     outcomes = [str(s["environment"]) for s in steps]
-    env = _Forced(checking_model(model, scenario), outcomes)
     agent = model.agent(scenario, selection)
+    env = _Forced(checking_model(model, scenario), outcomes, agent.name)
     forced = None
     if doc.get("intentions") == "any":
         forced = _ForcedIntentions(agent.selection, [s.get("intention") for s in steps])

@@ -29,7 +29,7 @@ from agentbox.semantics.selection import (
     category_of,
     priority_order,
 )
-from agentbox.semantics.state import AgentState
+from agentbox.semantics.state import AgentState, Message
 from agentbox.semantics.step import Option, Step
 from agentbox.verify.atoms import Predicate, evaluator
 from agentbox.verify.properties import PATTERNS
@@ -97,16 +97,23 @@ class Shared:
 class Successor:
     """A transition with everything that happened in it (for traces and replays)."""
 
-    __slots__ = ("label", "outcome", "percepts", "state", "step")
+    __slots__ = ("label", "messages", "outcome", "percepts", "state", "step")
 
     def __init__(
-        self, label: str, outcome: str, percepts: Sequence[Struct], step: Step, state: State
+        self,
+        label: str,
+        outcome: str,
+        percepts: Sequence[Struct],
+        step: Step,
+        state: State,
+        messages: Sequence[Message] = (),
     ) -> None:
         self.label = label
         self.outcome = outcome
         self.percepts = percepts
         self.step = step
         self.state = state
+        self.messages = messages
 
 
 class _OptionAudit(Selection):
@@ -304,10 +311,11 @@ class AgentSystem:
         memo = self.memo
         for outcome, world in model.outcomes(state.world):
             percepts = model.percepts(world, name)
-            key = (state.agent, state.feedback, percepts)
+            messages = model.messages(world, name)
+            key = (state.agent, state.feedback, percepts, messages)
             results = memo.get(key)
             if results is None:
-                steps = self._reason(state, percepts)
+                steps = self._reason(state, percepts, messages)
                 results = memo.put(key, [self._result(state, percepts, step) for step in steps])
                 self.cycles += 1
                 if not self.cycles % COLLECT_EVERY:
@@ -323,9 +331,10 @@ class AgentSystem:
         name = self.name
         for outcome, world in model.outcomes(state.world):
             percepts = model.percepts(world, name)
-            for step in self._reason(state, percepts):
+            messages = model.messages(world, name)
+            for step in self._reason(state, percepts, messages):
                 label, after = self._act(outcome, world, self._result(state, percepts, step))
-                yield Successor(label, outcome, percepts, step, after)
+                yield Successor(label, outcome, percepts, step, after, messages)
 
     def _act(
         self,
@@ -347,10 +356,12 @@ class AgentSystem:
         intern = self.parts.intern
         return label, State(agent, intern(w), intern(tuple(feedback)) if feedback else (), last)
 
-    def _reason(self, state: State, percepts: Sequence[Struct]) -> list[Step]:
+    def _reason(
+        self, state: State, percepts: Sequence[Struct], messages: Sequence[Message]
+    ) -> list[Step]:
         if self.audit is not None:
             self.audit.flagged.clear()
-        return reason(Step.start(state.agent, state.feedback), self.selection, percepts, ())
+        return reason(Step.start(state.agent, state.feedback), self.selection, percepts, messages)
 
     def _result(
         self, before: State, percepts: Sequence[Struct], step: Step

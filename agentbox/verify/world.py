@@ -12,7 +12,8 @@ from typing import Any, Protocol, runtime_checkable
 
 from agentbox.errors import UserCodeFailed
 from agentbox.lang.ast import Struct
-from agentbox.models import Action, Proposition, WorldModel
+from agentbox.models import Action, Proposition, WorldModel, delivered
+from agentbox.semantics.state import Message
 
 __all__ = ["QUIET", "CheckingModel", "WorldChecking", "property_argument"]
 
@@ -34,6 +35,10 @@ class CheckingModel(Protocol):
 
     def percepts(self, world: Hashable, agent: str) -> Sequence[Struct]:
         """What ``agent`` perceives (ground literals)."""
+        ...
+
+    def messages(self, world: Hashable, agent: str) -> tuple[Message, ...]:
+        """The messages ``agent`` receives from outside in the round it perceives ``world``."""
         ...
 
     def execute(self, world: Hashable, agent: str, action: Struct) -> tuple[Hashable, bool]:
@@ -79,6 +84,8 @@ class WorldChecking:
         self._advance = model.advance
         self._disturbances = model.disturbances
         self._percepts = model.percepts
+        self._messages = model.messages
+        self._silent = type(model).messages is WorldModel.messages  # sends no messages
         self._execute = model.execute
         self._actions: dict[Struct, Action] = {}
         self._propositions: dict[str, Proposition] = dict(model.propositions())
@@ -107,6 +114,14 @@ class WorldChecking:
         except Exception as e:
             raise UserCodeFailed(f"percepts(scenario, {world!r}, {agent!r})", e) from e
         return got if type(got) is tuple else tuple(got)
+
+    def messages(self, world: Hashable, agent: str) -> tuple[Message, ...]:
+        if self._silent:
+            return ()
+        try:
+            return delivered(agent, self._messages(self.scenario, world, agent))
+        except Exception as e:  # a ValueError from delivered: what the model gave is not right
+            raise UserCodeFailed(f"messages(scenario, {world!r}, {agent!r})", e) from e
 
     def execute(self, world: Hashable, agent: str, action: Struct) -> tuple[Hashable, bool]:
         done = self._actions.get(action)

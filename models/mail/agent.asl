@@ -5,11 +5,9 @@
 
 { include("box/box.asl") }
 
-// ---- the user interface: missions arrive as requests to achieve a goal ------------------
-
-mission(ui).
-
-+ui(achieve, Goal) <- !Goal.
+// Missions arrive as messages from the user interface (the agent `user`):
+// achieve mission(collectAndDeliverMail, [Sender, Receiver]), handled as Jason handles any
+// achieve message (a new intention for +!mission(...)[source(user)]).
 
 // ---- the mission (Listing 20) -------------------------------------------------------------
 //

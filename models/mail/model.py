@@ -24,9 +24,11 @@ stops the robot; when it stops at the sender of the next letter the sender hands
 over, at its receiver the receiver takes it (one hand-over a stop), so the world knows whether
 the robot carries mail. A check may also drain the battery while the robot is between two
 locations (``[check] drains``) and put a chair in a corridor next to it (``blockers``).
-The user interface shows the next mission (``ui(achieve, Goal)``) once the previous letter is
-delivered. The percept ``odometry(X, Y)`` is where the wheels' odometry puts the robot (the
-agent does not use it; properties compare it with the agent's ``position`` note).
+The user interface sends the robot the next mission as a message from ``user``, ``achieve
+mission(collectAndDeliverMail, [Sender, Receiver])``, in the first round and once the previous
+letter is delivered (the authors' UI sends ``achieve collectAndDeliverMail(Sender, Receiver)``).
+The percept ``odometry(X, Y)`` is where the wheels' odometry puts the robot (the agent does
+not use it; properties compare it with the agent's ``position`` note).
 """
 
 from __future__ import annotations
@@ -38,7 +40,15 @@ from pathlib import Path
 from typing import Any
 
 from agentbox.lang.ast import ListTerm, Number, Struct, atom
-from agentbox.models import Action, Effect, Outcome, Proposition, ScenarioError, WorldModel
+from agentbox.models import (
+    Action,
+    Effect,
+    Incoming,
+    Outcome,
+    Proposition,
+    ScenarioError,
+    WorldModel,
+)
 
 # headings in 45° steps, counter-clockwise from east (the authors' e, n, w, s are 0, 2, 4, 6)
 HEADINGS: tuple[tuple[int, int], ...] = (
@@ -202,6 +212,8 @@ class World:
     carrying: int
     delivered: int
     chairs: frozenset[tuple[str, str]]
+    sent: int = 0  # how many missions the user interface has sent
+    outbox: Struct | None = None  # the mission it sends this round (none: it sends nothing)
     round: int = 0  # counted only while the scenario still scripts a bumper press
     bumps: int = 0  # how many times the robot bumped into something (for the run's summary)
     blockers_left: int = 0
@@ -318,7 +330,13 @@ def act(s: Scenario, w: World, action: Action) -> Effect:
 
 
 def advance(s: Scenario, w: World) -> World:
-    """A round passes: a docked battery charges; a scripted bumper press happens."""
+    """A round passes: a docked battery charges; a scripted bumper press happens; the user
+    interface sends the next mission once the previous letter is delivered (a message is in
+    the world for one round: the round it is delivered in)."""
+    if w.outbox is not None:
+        w = replace(w, outbox=None)
+    elif w.sent == w.delivered and w.sent < len(s.missions):
+        w = replace(w, outbox=request(s, w), sent=w.sent + 1)
     if w.docked and w.battery < s.battery_units:
         w = replace(w, battery=w.battery + 1)
     if s.presses and w.round <= max(s.presses):
@@ -355,12 +373,10 @@ def ratio(s: Scenario, w: World) -> float:
     return w.battery / s.battery_units
 
 
-def request(s: Scenario, w: World) -> Struct | None:
-    """The mission the user interface shows: the next letter's, once the previous is delivered."""
-    if w.delivered >= len(s.missions):
-        return None
-    sender, receiver = s.missions[w.delivered]
-    if s.direct:
+def request(s: Scenario, w: World) -> Struct:
+    """The next mission the user interface sends (the next letter's)."""
+    sender, receiver = s.missions[w.sent]
+    if s.direct or s.authors:  # the authors' UI asks for it directly (their userInterface.py)
         return Struct("collectAndDeliverMail", (atom(sender), atom(receiver)))
     people = ListTerm((atom(sender), atom(receiver)))
     return Struct("mission", (atom("collectAndDeliverMail"), people))
@@ -371,7 +387,7 @@ _PERCEPTS: dict[tuple[object, ...], tuple[Struct, ...]] = {}
 
 def sense(s: Scenario, w: World) -> tuple[Struct, ...]:
     """What the robot perceives."""
-    key = (id(s), w.cell, w.bumper, w.battery, w.docked, w.delivered)
+    key = (id(s), w.cell, w.bumper, w.battery, w.docked)
     got = _PERCEPTS.get(key)
     if got is not None:
         return got
@@ -383,9 +399,6 @@ def sense(s: Scenario, w: World) -> tuple[Struct, ...]:
         Struct("battery" if s.authors else "resource", (Number(ratio(s, w)),)),
         Struct("docked", (atom("true" if w.docked else "false"),)),
     ]
-    goal = None if s.authors else request(s, w)
-    if goal is not None:
-        out.append(Struct("ui", (atom("achieve"), goal)))
     got = _PERCEPTS[key] = tuple(out)
     return got
 
@@ -491,18 +504,14 @@ class MailModel(WorldModel):
     def beliefs(self, scenario: Scenario) -> Sequence[Struct]:
         return beliefs(scenario)
 
-    def goals(self, scenario: Scenario) -> Sequence[Struct]:
-        # the authors' UI asks for the first mission directly (their userInterface.py)
-        if scenario.authors and scenario.missions:
-            sender, receiver = scenario.missions[0]
-            return [Struct("collectAndDeliverMail", (atom(sender), atom(receiver)))]
-        return []
-
     def initial(self, scenario: Scenario) -> World:
         return initial(scenario)
 
     def percepts(self, scenario: Scenario, world: World, agent: str) -> Sequence[Struct]:
         return sense(scenario, world)
+
+    def messages(self, scenario: Scenario, world: World, agent: str) -> Sequence[Incoming]:
+        return () if world.outbox is None else (Incoming("user", "achieve", world.outbox),)
 
     def execute(self, scenario: Scenario, world: World, agent: str, action: Action) -> Effect:
         return act(scenario, world, action)

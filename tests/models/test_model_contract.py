@@ -261,3 +261,70 @@ def test_the_checking_face_is_advance_then_the_disturbances() -> None:
     assert face.proposition("above", ()) is None  # the wrong number of arguments: unknown
     assert face.propositions() == ["above(N)"]
     assert face.describe(2) == "count 2"
+
+
+# ---- messages from outside the agents (a user interface) ---------------------------------------------
+
+BELL = """
+from agentbox.lang.parser import parse_literal
+from agentbox.models import Effect, Incoming, Outcome, WorldModel
+
+class Bell(WorldModel):
+    '''A user who rings once, in the round the world is 2.'''
+    default_scenario = "s"
+    def load_scenario(self, path): return None
+    def beliefs(self, scenario): return []
+    def initial(self, scenario): return 0
+    def percepts(self, scenario, world, agent): return ()
+    def advance(self, scenario, world): return min(world + 1, 4)
+    def messages(self, scenario, world, agent):
+        return (Incoming("user", "PERFORMATIVE", parse_literal("ring(1)")),) if world == 2 else ()
+    def execute(self, scenario, world, agent, action): return Effect(world)
+    def render(self, scenario, world, beliefs): return ""
+    def describe(self, scenario, world): return str(world)
+    def outcome(self, scenario, world): return Outcome(True, "done")
+"""
+
+BELL_AGENT = """
++!ring(N)[source(S)] : rang <- +twice.
++!ring(N)[source(S)] <- .print("rang ", N, " for ", S); +rang.
+"""
+
+
+def bell(tmp_path: Path, performative: str = "achieve") -> Path:
+    folder = tmp_path / "bell"
+    (folder / "scenarios").mkdir(parents=True)
+    (folder / "scenarios" / "s.toml").write_text("", encoding="utf-8")
+    (folder / "model.py").write_text(BELL.replace("PERFORMATIVE", performative), encoding="utf-8")
+    (folder / "agent.asl").write_text(BELL_AGENT, encoding="utf-8")
+    return folder
+
+
+@pytest.mark.parametrize("asynchronous", [False, True])
+def test_a_models_message_is_delivered_once(tmp_path: Path, asynchronous: bool) -> None:
+    status, text = run(bell(tmp_path), world=False, asynchronous=asynchronous, max_cycles=200)
+    assert status == 0, text
+    assert text.count("[bell] rang 1 for user") == 1, text
+
+
+def test_a_check_delivers_a_models_message_once(tmp_path: Path) -> None:
+    folder = bell(tmp_path)
+    assert str(check(folder, "eventually(added(rang))").result.verdict) == "holds"
+    assert str(check(folder, "never(added(twice))").result.verdict) == "holds"
+
+
+def test_a_message_a_model_may_not_send_is_refused_in_one_line(tmp_path: Path) -> None:
+    folder = bell(tmp_path, "askOne")
+    status, text = run(folder, world=False)
+    assert status == 1
+    assert "messages() gave the performative 'askOne'" in text, text
+    assert "Traceback" not in text
+    done = subprocess.run(
+        [sys.executable, "-m", "agentbox.cli", "check", str(folder), "--ltl", "F added(rang)"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert done.returncode == 1, done.stdout + done.stderr
+    assert "the model failed in messages(" in done.stderr, done.stderr
+    assert "Traceback" not in done.stderr

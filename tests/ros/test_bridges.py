@@ -94,6 +94,16 @@ def test_the_asynchronous_grid_completes_its_mission(ros: tuple[int, dict[str, s
     assert text.strip().splitlines()[-1].split(", ")[1:-1] == expected
 
 
+def test_the_mail_robot_takes_its_missions_from_the_inbox(ros: tuple[int, dict[str, str]]) -> None:
+    """The mail model's user interface sends each mission on ``inbox`` (SAVI's message format,
+    as the authors' UI node did); the robot delivers both letters of `paper`."""
+    version, _ = ros
+    out, err = io.StringIO(), io.StringIO()
+    code = ros_command(str(ROOT / "models/mail"), ros=version, scenario="paper", out=out, err=err)
+    assert code == 0, out.getvalue() + err.getvalue()
+    assert "mission complete: 2 letter(s) delivered" in out.getvalue()
+
+
 def test_quiet_keeps_only_the_agents_own_output(ros2: dict[str, str]) -> None:
     out, err = io.StringIO(), io.StringIO()
     code = ros_command(

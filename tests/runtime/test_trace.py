@@ -19,6 +19,7 @@ STEP_FIELDS = [
     "environment",
     "percepts_added",
     "percepts_removed",
+    "messages_received",
     "feedback",
     "rules",
     "event",

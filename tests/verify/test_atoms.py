@@ -10,6 +10,7 @@ from agentbox.lang.ast import Number, Struct
 from agentbox.lang.parser import parse_program
 from agentbox.semantics.loader import load_agent
 from agentbox.semantics.selection import JasonSelection, PrioritySelection, Selection
+from agentbox.semantics.state import Message
 from agentbox.verify.atoms import features
 from agentbox.verify.properties import expand
 from agentbox.verify.system import AgentSystem
@@ -34,6 +35,9 @@ class Meter:
 
     def percepts(self, world: Hashable, agent: str) -> Sequence[Struct]:
         return (Struct("level", (Number(world[0]),)),)  # type: ignore[index]
+
+    def messages(self, world: Hashable, agent: str) -> tuple[Message, ...]:
+        return ()
 
     def execute(self, world: Hashable, agent: str, action: Struct) -> tuple[Hashable, bool]:
         if action.functor == "reset":

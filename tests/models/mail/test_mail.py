@@ -4,6 +4,7 @@ are refuted, the paper's defect is the position note, and the authors' own agent
 
 from __future__ import annotations
 
+import json
 import shutil
 import subprocess
 import sys
@@ -103,9 +104,9 @@ def test_the_authors_ui_is_refuted_on_resumes_after_recharge() -> None:
     assert "resumes-after-recharge is violated" in done.stdout
 
 
-def test_the_paper_violations_are_the_position_note(tmp_path: Path) -> None:
-    """The defect documented in docs/mail.md: with the position taken from odometry instead of
-    Listing 22's note, position-believed and collected-before-delivered hold on `paper`."""
+def position_perceived(tmp_path: Path) -> Path:
+    """The shipped agent with defect D1 of docs/mail.md repaired: the position is taken from
+    odometry instead of Listing 22's note."""
     folder = mutant(tmp_path, "      -position(_, _);\n      +position(X, Y);\n", "")
     agent = folder / "agent.asl"
     agent.write_text(agent.read_text() + "\nposition(X, Y) :- odometry(X, Y).\n")
@@ -114,11 +115,87 @@ def test_the_paper_violations_are_the_position_note(tmp_path: Path) -> None:
     line = '    out.append(Struct("position", (Number(x), Number(y))))\n'
     assert line in text
     model.write_text(text.replace(line, ""))
+    return folder
+
+
+def test_the_paper_violations_are_the_position_note(tmp_path: Path) -> None:
+    """D1: with the position perceived, position-believed and collected-before-delivered hold
+    on `paper`."""
+    folder = position_perceived(tmp_path)
     done = agentbox(
         "check", folder, "--scenario", "paper", "--property", "position-believed",
         "--property", "collected-before-delivered", "--no-world",
     )  # fmt: skip
     assert done.returncode == 0, done.stdout[-3000:]
+
+
+MISSION_PLAN = """+!mission(Goal, Parameters)
+   : Goal = collectAndDeliverMail & Parameters = [Sender, Receiver]
+   <- +mission(Goal, Parameters);
+      !collectAndDeliverMail(Sender, Receiver);
+      -mission(Goal, Parameters).
+"""
+
+# D2 repaired: a mission the user sends while the robot replenishes or runs another mission
+# waits its turn instead of running beside them
+ONE_MISSION_AT_A_TIME = """+!mission(Goal, Parameters)[source(user)] : replenishing | mission(_, _)
+   <- +queued(Goal, Parameters).
+
++!mission(Goal, Parameters)
+   : Goal = collectAndDeliverMail & Parameters = [Sender, Receiver]
+   <- +mission(Goal, Parameters);
+      !collectAndDeliverMail(Sender, Receiver);
+      -mission(Goal, Parameters);
+      !nextMission.
+
+mission(nextMission).
++!nextMission : queued(Goal, Parameters) & not replenishing
+   <- -queued(Goal, Parameters); !mission(Goal, Parameters).
++!nextMission.
+
+-replenishing : not mission(_, _) <- !nextMission.
+"""
+
+
+def test_the_other_paper_violations_are_the_missions_side_by_side(tmp_path: Path) -> None:
+    """D2: with D1 repaired too and one mission at a time, the four properties that still
+    fail on `paper` hold (docs/mail.md)."""
+    folder = position_perceived(tmp_path)
+    agent = folder / "agent.asl"
+    text = agent.read_text()
+    assert MISSION_PLAN in text
+    agent.write_text(text.replace(MISSION_PLAN, ONE_MISSION_AT_A_TIME))
+    props = ["mail-delivered", "bumper-preempts-movement", "bumper-first", "battery-never-empty"]
+    before = agentbox(
+        "check", position_perceived(tmp_path / "d1"), "--scenario", "paper",
+        *(a for p in props for a in ("--property", p)), "--no-world",
+    )  # fmt: skip
+    assert before.returncode == 1 and before.stdout.count(" violated ") >= 4, before.stdout[-3000:]
+    done = agentbox(
+        "check", folder, "--scenario", "paper", *(a for p in props for a in ("--property", p)),
+        "--no-world",
+    )  # fmt: skip
+    assert done.returncode == 0, done.stdout[-3000:]
+
+
+def test_missions_arrive_as_messages_from_the_user(tmp_path: Path) -> None:
+    """Item 3: the user interface sends each mission as an achieve message, the second once the
+    first letter is delivered, and the robot delivers both."""
+    trace = tmp_path / "run.json"
+    done = agentbox("run", MAIL, "--scenario", "paper", "--no-world", "--trace", trace)
+    assert done.returncode == 0, done.stdout[-2000:] + done.stderr
+    steps = json.loads(trace.read_text())["steps"]
+    received = [(k, m) for k, s in enumerate(steps) for m in s["messages_received"]]
+    assert [(m["from"], m["performative"], m["content"]) for _, m in received] == [
+        ("user", "achieve", "mission(collectAndDeliverMail,[a,c])"),
+        ("user", "achieve", "mission(collectAndDeliverMail,[c,h])"),
+    ]
+    second = received[1][0]
+    assert any(
+        b.startswith("mission(collectAndDeliverMail,[c,h])")
+        for s in steps[second:]
+        for b in s["beliefs_added"]
+    )
 
 
 SAVI = ROOT / "third_party" / "saviRoomba" / "asl"
