@@ -34,9 +34,38 @@ class TransportError(Exception):
 
 
 class Transport(ABC):
-    """Text messages (``std_msgs/String``) on named topics."""
+    """Text messages (``std_msgs/String``) on named topics.
+
+    What a transport notices on its own (a topic of the bridge's used with another message
+    type, a lost and regained connection) goes where :meth:`report_to` says."""
 
     version: int = 0
+
+    def __init__(self) -> None:
+        self.problems: Problems | None = None
+        self.log: Callable[[str], None] | None = None
+        self._wrong_types: set[str] = set()
+        self._report_lock = threading.Lock()
+
+    def report_to(self, problems: Problems, log: Callable[[str], None] | None) -> None:
+        """Count wrong message types in ``problems``; say connection events with ``log``."""
+        self.problems = problems
+        self.log = log
+
+    def notify(self, text: str) -> None:
+        """Say a connection event (the master restarted, ...) once, with the log given."""
+        if self.log is not None:
+            self.log(text)
+
+    def report_wrong_type(self, topic: str, found: str, expected: str) -> None:
+        """Another node uses ``topic`` with the type ``found``, not ``expected``: ROS does not
+        connect the two, so their messages never arrive. Reported once per topic, as a
+        malformed message of the kind ``message type``."""
+        with self._report_lock:
+            if self.problems is None or topic in self._wrong_types:
+                return
+            self._wrong_types.add(topic)
+        self.problems.report("message type", f"{topic}: {found}, not {expected}", every=True)
 
     @abstractmethod
     def publisher(self, topic: str) -> Callable[[str], None]:
@@ -99,6 +128,7 @@ class Bridge:
         self.transport = transport
         self.topics = topics or Topics()
         self.problems = Problems(log)
+        transport.report_to(self.problems, log)
         self._lock = threading.Condition()
         self._snapshot: tuple[Struct, ...] | None = None
         self._snapshots = 0  # how many have been received

@@ -49,12 +49,15 @@ class Problems:
         self.log = log
         self._lock = threading.Lock()
 
-    def report(self, kind: str, detail: str) -> None:
+    def report(self, kind: str, detail: str, *, every: bool = False) -> None:
+        """Count one malformed message of ``kind``; log it when it is the first of its kind,
+        or with ``every`` (the caller reports each case once already, as a topic's type)."""
         with self._lock:
             self.counts[kind] += 1
             first = self.counts[kind] == 1
-        if first and self.log is not None:
-            self.log(f"skipped a malformed message ({kind}): {detail} (further ones are counted)")
+        if (first or every) and self.log is not None:
+            more = "" if every else " (further ones are counted)"
+            self.log(f"skipped a malformed message ({kind}): {detail}{more}")
 
     @property
     def total(self) -> int:

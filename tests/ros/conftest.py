@@ -60,9 +60,48 @@ def _restore(old: dict[str, str | None]) -> None:
             os.environ[k] = v
 
 
-@pytest.fixture(scope="session")
-def ros1(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, str]]:
-    """A rosmaster for the session; the environment variables that reach it."""
+class Master:
+    """A ``rosmaster`` process of a test's own on 127.0.0.1:``port``, started and stopped at
+    will (a restart is a new process on the same port); ``env`` reaches it."""
+
+    def __init__(self, rosmaster: str, port: int, env: dict[str, str]) -> None:
+        self.rosmaster = rosmaster
+        self.port = port
+        self.env = env
+        self.proc: subprocess.Popen[bytes] | None = None
+
+    def start(self) -> None:
+        self.proc = subprocess.Popen(
+            [self.rosmaster, "--core", "-p", str(self.port)],
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+            env={**os.environ, **self.env},
+        )
+        deadline = time.monotonic() + 15
+        while True:
+            try:
+                socket.create_connection(("127.0.0.1", self.port), timeout=0.5).close()
+                return
+            except OSError:
+                if time.monotonic() > deadline or self.proc.poll() is not None:
+                    self.stop()
+                    pytest.fail("rosmaster did not start")
+                time.sleep(0.05)
+
+    def stop(self) -> None:
+        if self.proc is None:
+            return
+        self.proc.terminate()
+        try:
+            self.proc.wait(timeout=5)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            self.proc.wait(timeout=5)
+        self.proc = None
+
+
+def _rosmaster() -> str:
+    """The rosmaster program (the test is skipped, with the reason, without ROS 1)."""
     rosmaster = shutil.which("rosmaster")
     try:
         import_rospy()
@@ -70,38 +109,46 @@ def ros1(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, str]]:
         pytest.skip(str(e))
     if rosmaster is None:
         pytest.skip("rosmaster is not installed (Debian package python3-rosmaster)")
-    home = tmp_path_factory.mktemp("ros_home")
-    port = _free_port()
-    env = {
+    return rosmaster
+
+
+def _master_env(home: Path, port: int) -> dict[str, str]:
+    return {
         "ROS_MASTER_URI": f"http://127.0.0.1:{port}",
         "ROS_IP": "127.0.0.1",
         "ROS_HOME": str(home),
     }
+
+
+@pytest.fixture(scope="session")
+def ros1(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, str]]:
+    """A rosmaster for the session; the environment variables that reach it."""
+    rosmaster = _rosmaster()
+    port = _free_port()
+    env = _master_env(tmp_path_factory.mktemp("ros_home"), port)
     old = _set(env)
-    master = subprocess.Popen(
-        [rosmaster, "--core", "-p", str(port)],
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-        env={**os.environ},
-    )
+    master = Master(rosmaster, port, env)
     try:
-        deadline = time.monotonic() + 15
-        while True:
-            try:
-                socket.create_connection(("127.0.0.1", port), timeout=0.5).close()
-                break
-            except OSError:
-                if time.monotonic() > deadline or master.poll() is not None:
-                    pytest.fail("rosmaster did not start")
-                time.sleep(0.05)
+        master.start()
         yield env
     finally:
-        master.terminate()
-        try:
-            master.wait(timeout=5)
-        except subprocess.TimeoutExpired:
-            master.kill()
+        master.stop()
         _restore(old)
+
+
+@pytest.fixture
+def own_master(tmp_path: Path) -> Iterator[Master]:
+    """A rosmaster of the test's own, not started yet, on a free port (for nodes in other
+    processes: this process's rospy node stays with the session's master); stopped after."""
+    rosmaster = _rosmaster()
+    port = _free_port()
+    home = tmp_path / "ros_home"
+    home.mkdir()
+    master = Master(rosmaster, port, _master_env(home, port))
+    try:
+        yield master
+    finally:
+        master.stop()
 
 
 @pytest.fixture(scope="session")
