@@ -323,6 +323,9 @@ class Monitor:
         finally:
             self._armed = False
             signal.setitimer(signal.ITIMER_REAL, 0, 0)
+            # a tick may be pending still: ignoring the signal discards it (restored to the
+            # default at once, it would end the process: "Alarm clock", seen on a slow run)
+            signal.signal(signal.SIGALRM, signal.SIG_IGN)
             signal.signal(signal.SIGALRM, previous if previous is not None else signal.SIG_DFL)
             if old_timer[0] > 0:  # someone else's timer (e.g. a test's timeout): give it back
                 signal.setitimer(signal.ITIMER_REAL, *old_timer)

@@ -13,7 +13,6 @@ recording more would split states that the property cannot tell apart.
 
 from __future__ import annotations
 
-import gc
 from collections.abc import Iterable, Iterator, Sequence
 from typing import Any
 
@@ -46,11 +45,6 @@ SHARED_LIMIT = 1 << 14
 breadth-first levels, where equal parts and repeated reasoning cycles meet."""
 ROUNDS_LIMIT = 1 << 11  # successors of stutter states: whole states, so fewer kept
 COMPACT_LIMIT = 1 << 11  # with fingerprints, where the tables would hold most of the memory
-# A reasoning step and its query refer to each other (Step.query.step), so each cycle leaves
-# a little cyclic garbage, which the searches (that pause the collector) would keep to the
-# end: it was most of a search's memory. The youngest generation holds only the objects made
-# since the last collection, so collecting it every few hundred cycles is cheap.
-COLLECT_EVERY = 256
 
 
 class Shared:
@@ -81,17 +75,30 @@ class Shared:
         return got
 
     def put(self, key: Any, value: Any) -> Any:
-        if len(self.new) >= self.limit:
-            self.old = self.new
-            self.new = {}
-        self.new[key] = value
+        new = self.new
+        if len(new) >= self.limit:
+            self.old = new
+            new = self.new = {}
+        new[key] = value
         self.stored += 1
         return value
 
     def intern(self, value: Any) -> Any:
-        """The one object equal to ``value`` (``value`` itself the first time)."""
-        got = self.get(value)
-        return got if got is not None else self.put(value, value)
+        """The one object equal to ``value`` (``value`` itself the first time). (``get`` and
+        ``put`` written out: it runs several times a reasoning cycle.)"""
+        new = self.new
+        got = new.get(value)
+        if got is not None:
+            return got
+        got = self.old.get(value)
+        if got is None:
+            if len(new) >= self.limit:
+                self.old = new
+                new = self.new = {}
+            self.stored += 1
+            got = value
+        new[value] = got
+        return got
 
 
 class Successor:
@@ -318,8 +325,11 @@ class AgentSystem:
                 steps = self._reason(state, percepts, messages)
                 results = memo.put(key, [self._result(state, percepts, step) for step in steps])
                 self.cycles += 1
-                if not self.cycles % COLLECT_EVERY:
-                    gc.collect(0)
+                for step in steps:
+                    # A step and its query refer to each other (Step.query.step): cyclic
+                    # garbage the searches, which pause the collector, would keep to the end
+                    # (it was most of a search's memory). Broken here, both go at once.
+                    step.query.step = None
             for result in results:
                 out.append(self._act(outcome, world, result))
         return out
