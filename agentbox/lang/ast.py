@@ -43,6 +43,7 @@ __all__ = [
     "If",
     "Item",
     "ListTerm",
+    "LiteralLoc",
     "Loc",
     "Not",
     "Number",
@@ -63,6 +64,7 @@ __all__ = [
     "While",
     "atom",
     "is_anonymous",
+    "is_literal_atom",
 ]
 
 
@@ -89,6 +91,21 @@ class Loc:
 
     def __hash__(self) -> int:
         return hash((self.file, self.line, self.column))
+
+
+class LiteralLoc(Loc):
+    """The position of an atom that Jason's parser keeps as a literal instead of making it an
+    ``Atom``: an operand of a relational expression (``Z = atom``; its ``changeToAtom`` turns
+    only arguments and list items into atoms). Such an atom, reached through a variable, is a
+    structure for ``.structure`` (Jason's ``LiteralImpl.isStructure``); it is equal to any
+    other atom of that name."""
+
+    __slots__ = ()
+
+
+def is_literal_atom(t: object) -> bool:
+    """``t`` is an atom written where Jason keeps it a literal (see :class:`LiteralLoc`)."""
+    return type(getattr(t, "loc", None)) is LiteralLoc
 
 
 # --------------------------------------------------------------------------------------------
@@ -745,16 +762,23 @@ class Rule(_Record):
 
 
 class CodeTerm(_Record, Term):
-    """A plan, trigger, plan body or rule written as a term in braces (``{ +!g <- a }``)."""
+    """A plan, trigger, plan body or rule written as a term in braces (``{ +!g <- a }``).
 
-    __slots__ = ("code", "loc")
+    ``bare``: a body taken out of a plan or of a longer body by unification (``B`` of
+    ``{+!g <- B}``, ``H`` of ``{H; T}``), which Jason's ``toString`` shows without braces (its
+    ``PlanBodyImpl.isTerm`` is false); it takes no part in equality."""
+
+    __slots__ = ("bare", "code", "loc")
     _fields = ("code",)
     ground = False
     inert = False
 
-    def __init__(self, code: Plan | Trigger | Body | Rule, loc: Loc | None = None) -> None:
+    def __init__(
+        self, code: Plan | Trigger | Body | Rule, loc: Loc | None = None, bare: bool = False
+    ) -> None:
         self.code: Final = code
         self.loc = loc
+        self.bare = bare
 
     def as_trigger(self) -> Trigger | None:
         """The triggering event this term names, if it names one: ``{+!g}`` is read as a

@@ -27,6 +27,7 @@ from agentbox.lang.ast import (
     Goal,
     If,
     ListTerm,
+    LiteralLoc,
     Loc,
     Not,
     Number,
@@ -583,8 +584,18 @@ class _Climber:
         if kind == "AMP":
             return And(left, right, left.loc)
         if kind in _REL_OPS:
-            return RelExpr(_REL_OPS[kind], left, right, left.loc)
+            return RelExpr(_REL_OPS[kind], _literal(left), _literal(right), left.loc)
         return BinOp(_ARITH_OPS[kind], left, right, left.loc)
+
+
+def _literal(t: Term) -> Term:
+    """An atom operand of a relational expression, marked as one Jason keeps a literal (its
+    ``rel_expr`` does not turn operands into ``Atom``s: see :class:`LiteralLoc`)."""
+    if type(t) is Struct and t.is_atom:
+        loc = t.loc
+        where = LiteralLoc(loc.file, loc.line, loc.column) if loc else LiteralLoc("", 0, 0)
+        return Struct(t.functor, (), (), False, None, where)
+    return t
 
 
 _REL_OPS = {

@@ -181,6 +181,8 @@ def _bare(t: Term) -> str:
     if tt is UnaryMinus:
         return f"-{_term(t.operand, _ATOMIC)}"  # type: ignore[attr-defined]
     if tt is CodeTerm:
+        if t.bare and isinstance(t.code, tuple):  # type: ignore[attr-defined]
+            return "; ".join(_formula(f, 0) for f in t.code)  # type: ignore[attr-defined]
         return _code(t.code)  # type: ignore[attr-defined]
     raise TypeError(f"not a term: {t!r}")
 

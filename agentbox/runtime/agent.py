@@ -33,6 +33,7 @@ from agentbox.semantics.selection import (
 )
 from agentbox.semantics.state import AgentState, Event, Intention, Message
 from agentbox.semantics.step import Step, Transition
+from agentbox.semantics.wake import sleep_pending
 
 __all__ = ["Agent", "default_selection"]
 
@@ -156,7 +157,9 @@ class Agent:
         """Something to do but wait on time: events, running intentions, pending actions,
         messages or feedback."""
         s = self._step
-        return bool(s.events or s.running or s.pending or s.mailbox or s.feedback)
+        return bool(
+            s.events or s.running or s.pending or s.mailbox or s.feedback or sleep_pending(s)
+        )
 
     @property
     def can_sleep(self) -> bool:
@@ -173,7 +176,7 @@ class Agent:
         TransitionSystem.java). No events, running intentions, pending actions, messages or
         feedback, and no intention waiting for a condition (tested at every cycle)."""
         s = self._step
-        if s.events or s.running or s.pending or s.mailbox or s.feedback:
+        if s.events or s.running or s.pending or s.mailbox or s.feedback or sleep_pending(s):
             return False
         return all(w.reason != "condition" for w in s.waiting)
 
@@ -189,7 +192,7 @@ class Agent:
             return False
         if any(p.intention.atomic for p in s.pending):
             return True
-        if s.events or s.running:
+        if s.events or s.running or sleep_pending(s):
             return False
         return all(w.reason != "condition" for w in s.waiting)
 
@@ -227,7 +230,7 @@ class Agent:
         """Something can happen without outside help (events, running intentions, messages,
         feedback, or a ``.wait`` with a deadline)."""
         s = self._step
-        if s.events or s.running or s.mailbox or s.feedback:
+        if s.events or s.running or s.mailbox or s.feedback or sleep_pending(s):
             return True
         return bool(self.deadlines())
 

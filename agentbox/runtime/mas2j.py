@@ -22,9 +22,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import NamedTuple
 
+from agentbox.lang.ast import Directive, Program
 from agentbox.lang.files import read_text
 
-__all__ = ["AgentDecl", "Mas2jError", "MasDecl", "parse_mas2j"]
+__all__ = ["AgentDecl", "Mas2jError", "MasDecl", "parse_mas2j", "source_urls"]
 
 
 # ``ag #N`` makes N agents: a bound well above any real system, so a typo cannot make a run
@@ -422,3 +423,32 @@ def parse_mas2j(path: str | Path) -> MasDecl:
     except (OSError, UnicodeDecodeError) as e:
         raise Mas2jError(f"{p}: cannot read the file: {e}") from None
     return _Parser(p, text).mas()
+
+
+def source_urls(program: Program, given: str) -> dict[str, str]:
+    """The names Jason gives the source files of an agent read from a project (for its
+    ``code_src`` annotations), by the name agentbox read each under: ``SourcePath.fixPath``
+    makes a URL of the file — ``file:`` and the name as written when that is a file
+    (``./src/a.asl`` stays ``file:./src/a.asl``), else ``file:`` and where it was found in
+    the source folders (without ``./``); so are included files named."""
+    urls: dict[str, str] = {}
+    todo = [program]
+    while todo:
+        p = todo.pop()
+        if p.source not in urls and not p.source.startswith("<"):
+            urls[p.source] = "file:" + p.source.replace("./", "")
+        todo.extend(_included(p.items))
+    if Path(given).is_file():
+        urls[program.source] = "file:" + given
+    return urls
+
+
+def _included(items: tuple[object, ...]) -> list[Program]:
+    out: list[Program] = []
+    for item in items:
+        if isinstance(item, Directive):
+            if item.included is not None:
+                out.append(item.included)
+            if item.items is not None:
+                out.extend(_included(item.items))
+    return out

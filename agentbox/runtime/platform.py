@@ -13,7 +13,7 @@ from typing import TextIO
 from agentbox.lang.errors import AgentSpeakSyntaxError
 from agentbox.lang.parser import parse_file
 from agentbox.runtime.agent import Agent
-from agentbox.runtime.mas2j import unique_name
+from agentbox.runtime.mas2j import source_urls, unique_name
 from agentbox.runtime.runner import Runner
 from agentbox.semantics.errors import INTERNAL_ACTION, ReasoningError
 from agentbox.semantics.loader import load_agent
@@ -37,11 +37,12 @@ class RunnerPlatform:
         self.selection = selection
         self.err = err if err is not None else runner.err
 
-    def find(self, source: str) -> Path | None:
-        """Where the program ``source`` is (None: nowhere)."""
+    def find(self, source: str) -> str | None:
+        """Where the program ``source`` is (None: nowhere): as written (``./a.asl`` stays so),
+        or in a source folder."""
         name = source if source.endswith(".asl") else source + ".asl"
-        for candidate in (Path(name), *(Path(f) / name for f in self.folders)):
-            if candidate.is_file():
+        for candidate in (name, *(f"{f}/{name}" for f in self.folders)):
+            if Path(candidate).is_file():
                 return candidate
         return None
 
@@ -59,7 +60,9 @@ class RunnerPlatform:
             # as in Jason, the agent's code could not be read: it is not started (reported)
             self.err.write(f"[{creator}] .create_agent {new_name}: {e}\n")
             return new_name
-        agent = Agent(load_agent(program, new_name), self.selection)
+        agent = Agent(
+            load_agent(program, new_name, urls=source_urls(program, path)), self.selection
+        )
         self.runner.add_agent(agent)
         return new_name
 

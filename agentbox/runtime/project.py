@@ -17,7 +17,7 @@ from agentbox.lang.errors import AgentSpeakSyntaxError
 from agentbox.lang.parser import parse_file, parse_term
 from agentbox.runtime.agent import Agent
 from agentbox.runtime.environment import Environment, EnvironmentError, load_environment
-from agentbox.runtime.mas2j import Mas2jError, parse_mas2j, unique_name
+from agentbox.runtime.mas2j import Mas2jError, parse_mas2j, source_urls, unique_name
 from agentbox.runtime.pyfile import ACTIONS_FILE, PythonFileError, load_actions
 from agentbox.semantics.loader import load_agent
 from agentbox.semantics.selection import Selection
@@ -48,18 +48,23 @@ def _agent(
     beliefs: list[Struct] | None = None,
     goals: list[Struct] | None = None,
     parsed: dict[tuple[Path, tuple[str, ...]], Program] | None = None,
+    project: bool = False,
 ) -> Agent:
     """One agent of the file ``path``; ``parsed`` keeps the programs already parsed (a
     ``.mas2j`` line ``node n.asl #500`` parses the file once, not 500 times: a program is
-    immutable, and each agent is loaded from it under its own name)."""
+    immutable, and each agent is loaded from it under its own name). ``project``: read from a
+    project, so its files are named in ``code_src`` as Jason's project runs name them
+    (``file:...``: :func:`~agentbox.runtime.mas2j.source_urls`)."""
     key = (path, tuple(include))
     program = parsed.get(key) if parsed is not None else None
     if program is None:
         program = parse_file(path, include)
         if parsed is not None:
             parsed[key] = program
+    urls = source_urls(program, str(path)) if project else None
     return Agent(
-        load_agent(program, name, extra_beliefs=beliefs or [], extra_goals=goals or []), selection
+        load_agent(program, name, extra_beliefs=beliefs or [], extra_goals=goals or [], urls=urls),
+        selection,
     )
 
 
@@ -163,6 +168,7 @@ def _from_mas2j(
                     beliefs,
                     goals,
                     parsed,
+                    project=True,
                 )
             )
     if env_spec is None and mas.environment is not None:

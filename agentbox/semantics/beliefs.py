@@ -3,7 +3,9 @@
 It keeps Jason's order (a belief added with ``+b`` goes in front of the others of its predicate,
 ``+>b`` at the end; initial beliefs in source order) because queries answer in that order. A
 belief that is already there gains the annotations it did not have, and adding it again with
-no new annotation changes nothing — so it makes no event. ``source(percept)``, ``source(self)``
+no new annotation changes nothing — so it makes no event. A belief with free variables added
+by a plan body is always a new one, as in Jason, where the body renames them apart first (so two
+``+p(X)`` make two beliefs ``p(_)``). ``source(percept)``, ``source(self)``
 and ``source(Agent)`` annotations say where a belief came from; a belief without any source
 annotation left is gone.
 
@@ -132,6 +134,39 @@ def _index_of(args: tuple[Term, ...]) -> Term | None:
 _EMPTY_ENTRY = _Entry(PMap(), PMap(), PMap())
 
 
+class _Copy:
+    """The key of a further belief with the same arguments as one already there (a belief with
+    free variables added by a plan body is always new: see :meth:`BeliefBase.add`)."""
+
+    __slots__ = ("args", "n")
+
+    def __init__(self, args: tuple[Term, ...], n: int) -> None:
+        self.args = args
+        self.n = n
+
+    def __eq__(self, other: object) -> bool:
+        return type(other) is _Copy and self.n == other.n and self.args == other.args
+
+    def __hash__(self) -> int:
+        return hash((self.args, self.n))
+
+
+def _first_key(parts: Any, args: tuple[Term, ...]) -> Any:
+    """The key of the first belief (in the base's order) with these arguments; None: none."""
+    items = parts[0]
+    if args in items:
+        if all(args[i].ground for i in range(len(args))):
+            return args  # ground: there are no copies
+    elif all(a.ground for a in args):
+        return None
+    first = _index_of(args)
+    keys = parts[1].get(first, ()) if first is not None else tuple(parts[2])
+    found = [k for k in keys if (k == args or (type(k) is _Copy and k.args == args)) and k in items]
+    if not found:
+        return None
+    return min(found, key=lambda k: items[k][0])
+
+
 class _Edit:
     """Changes to a base, made predicate by predicate and turned into a new base once."""
 
@@ -151,12 +186,16 @@ class _Edit:
             parts = self.work[pk] = [e.items, e.by_first, e.loose]
         return parts
 
-    def add(self, lit: Struct, at_end: bool) -> Struct | None:
+    def add(self, lit: Struct, at_end: bool, fresh: bool = False) -> Struct | None:
         pk = _pkey(lit)
         parts = self._parts(pk)
         items = parts[0]
-        key = lit.args
+        key: Any = lit.args
         found = items.get(key)
+        if found is not None and fresh:
+            # another copy: its variables are not those of the belief already there
+            key = _Copy(key, self.seq + 1)
+            found = None
         if found is not None:
             seq, old = found
             if type(old) is Struct:
@@ -171,7 +210,7 @@ class _Edit:
         n = self.seq = self.seq + 1
         seq = n if at_end else -n
         parts[0] = items.set(key, (seq, lit))
-        first = _index_of(key)
+        first = _index_of(lit.args)
         if first is not None:
             parts[1] = parts[1].set(first, (*parts[1].get(first, ()), key))
         else:
@@ -186,11 +225,10 @@ class _Edit:
             return None
         parts = self._parts(pk)
         items = parts[0]
-        key = lit.args
-        found = items.get(key)
-        if found is None:
+        key = _first_key(parts, lit.args)
+        if key is None:
             return None
-        seq, old = found
+        seq, old = items[key]
         if type(old) is not Struct or not all(a in old.annots for a in lit.annots):
             return None
         remaining = tuple(a for a in old.annots if a not in lit.annots)
@@ -206,7 +244,7 @@ class _Edit:
             return lit
         self.percepts = percepts.delete((pk, key))
         parts[0] = items.delete(key)
-        first = _index_of(key)
+        first = _index_of(lit.args)
         if first is not None:
             rest = tuple(k for k in parts[1].get(first, ()) if k != key)
             parts[1] = parts[1].set(first, rest) if rest else parts[1].delete(first)
@@ -259,8 +297,11 @@ class BeliefBase:
         e = self._entries.get(_pkey(lit))
         if e is None:
             return None
-        found = e.items.get(lit.args)
-        if found is None or type(found[1]) is not Struct:
+        key = _first_key((e.items, e.by_first, e.loose), lit.args)
+        if key is None:
+            return None
+        found = e.items[key]
+        if type(found[1]) is not Struct:
             return None
         return found[1]
 
@@ -335,11 +376,15 @@ class BeliefBase:
 
     # ---- changing --------------------------------------------------------------------------
 
-    def add(self, lit: Struct, at_end: bool = False) -> tuple[BeliefBase, Struct | None]:
+    def add(
+        self, lit: Struct, at_end: bool = False, fresh: bool = False
+    ) -> tuple[BeliefBase, Struct | None]:
         """The base with ``lit`` added, and the literal to announce as ``+lit`` (None when it
-        was already believed with all these annotations)."""
+        was already believed with all these annotations). ``fresh``: ``lit`` has variables and
+        they are new ones (a plan body's ``+b``, renamed apart as in Jason), so it is a new
+        belief even when one with the same arguments is there."""
         edit = _Edit(self)
-        done = edit.add(lit, at_end)
+        done = edit.add(lit, at_end, fresh)
         return (edit.finish(), done) if done is not None else (self, None)
 
     def perceive(

@@ -43,7 +43,7 @@ def map_code(t: CodeTerm, fn: TermMap) -> CodeTerm:
         return CodeTerm(
             Rule(head if isinstance(head, Struct) else code.head, fn(code.body), code.loc), t.loc
         )
-    return CodeTerm(_body(code, fn), t.loc)
+    return CodeTerm(_body(code, fn), t.loc, t.bare)
 
 
 def map_plan(p: Plan, fn: TermMap) -> Plan:

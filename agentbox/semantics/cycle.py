@@ -34,7 +34,7 @@ from agentbox.semantics.rules import (
 from agentbox.semantics.selection import JasonSelection, Selection
 from agentbox.semantics.state import AgentState, Message
 from agentbox.semantics.step import Step, Transition
-from agentbox.semantics.wake import can_sleep, start_cycle, wake
+from agentbox.semantics.wake import can_sleep, jag_events, start_cycle, wake
 
 __all__ = ["JASON", "can_sleep", "cycle", "reason", "reason_timed", "run_cycle", "sense"]
 
@@ -94,6 +94,8 @@ def reason(
         sense(step, percepts, messages, jump_clock)
     else:  # nothing to sense but the time (the usual cycle of a busy agent)
         step.clock += step.config.tick
+        if step.plans.jag:
+            jag_events(step)
     if selection.first_only:  # one choice each time: deliberate and act on this one step
         if step.events:
             step.event = None
@@ -143,6 +145,8 @@ def sense(
         start_cycle(step, jump_clock)
     if percepts is not None:
         perceive(step, percepts)
+    if step.plans.jag:
+        jag_events(step)
     if step.mailbox:
         proc_msg(step)
     if step.waiting and (step.events or step.added or step.removed):

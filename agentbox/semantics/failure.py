@@ -46,14 +46,17 @@ def goal_failed(step: Step, i: Intention, im: Any, handled: bool) -> None:
             goal_finished(step, other.trigger, "failed", other.subst)
 
 
-def error_annots(kind: str, message: str, code: Term | None, loc: Any) -> tuple[Term, ...]:
+def error_annots(
+    kind: str, message: str, code: Term | None, loc: Any, step: Step
+) -> tuple[Term, ...]:
     """Jason's setDefaultFailureAnnots: ``error``, ``error_msg``, ``code``, ``code_src`` and
-    ``code_line``, the last three ``no_code`` where there is no formula or no location."""
+    ``code_line``, the last three ``no_code`` where there is no formula or no location;
+    ``code_src`` names the file as Jason does (``AgentConfig.src``)."""
     return (
         Struct("error", (atom(kind),)),
         Struct("error_msg", (String(message),)),
         Struct("code", (code if code is not None else NO_CODE,)),
-        Struct("code_src", (String(loc.file) if loc is not None else NO_CODE,)),
+        Struct("code_src", (String(step.config.src(loc.file)) if loc is not None else NO_CODE,)),
         Struct("code_line", (Number(loc.line) if loc is not None else NO_CODE,)),
     )
 
@@ -163,7 +166,7 @@ def generate_goal_deletion(
         return
     fail, intention, _ = found
     lit = fail.literal
-    annots = error_annots(kind, message, code, loc) if annotate else ()
+    annots = error_annots(kind, message, code, loc, step) if annotate else ()
     if extra and type(lit) is Struct:
         annots = with_given_annots(annots, extra, lit.annots)
     if type(lit) is Struct:
@@ -201,7 +204,9 @@ def goal_deletion_from_event(step: Step, e: Event, kind: str, message: str) -> N
     lit = fail.literal
     if type(lit) is Struct:
         lit = lit.with_annots(
-            sorted_annots((*lit.annots, *error_annots(kind, message, t.literal, t.literal.loc)))
+            sorted_annots(
+                (*lit.annots, *error_annots(kind, message, t.literal, t.literal.loc, step))
+            )
         )
     step.failures += (Failure(kind, message, where, print_trigger(t), False),)
     step.events += (Event(Trigger(fail.op, fail.type, lit), intention),)

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from agentbox.lang.ast import Struct, Term, Var
+from agentbox.lang.ast import ListTerm, Struct, Term, Var
 from agentbox.lang.order import sorted_annots
 from agentbox.lang.printer import format_term
 from agentbox.semantics.beliefs import SOURCE_SELF, has_source
@@ -24,6 +24,7 @@ __all__ = [
     "goal_literal",
     "is_canonical",
     "loc_of",
+    "name_anonymous",
     "show",
 ]
 
@@ -139,3 +140,32 @@ def show(t: Any) -> str:
 def loc_of(t: Any) -> str | None:
     loc = getattr(t, "loc", None)
     return f"{loc.file}:{loc.line}" if loc else None
+
+
+def name_anonymous(t: Term, back: dict[str, Term]) -> Term:
+    """``t`` with each anonymous variable (``_``, ``_X``: every occurrence distinct) a named
+    one; ``back`` gets the renaming back, for what stays unbound."""
+    if t.ground:
+        return t
+    if type(t) is Var:
+        if t.name[0] != "_":
+            return t
+        new = Var(f"#ask{len(back) + 1}", t.annots, t.negated, t.ns, t.loc)
+        back[new.name] = Var("_")
+        return new
+    if type(t) is Struct:
+        return Struct(
+            t.functor,
+            tuple(name_anonymous(a, back) for a in t.args),
+            sorted_annots(name_anonymous(a, back) for a in t.annots) if t.annots else (),
+            t.negated,
+            t.ns,
+            t.loc,
+        )
+    if type(t) is ListTerm:
+        return ListTerm(
+            tuple(name_anonymous(i, back) for i in t.items),
+            name_anonymous(t.tail, back) if t.tail is not None else None,
+            t.loc,
+        )
+    return t

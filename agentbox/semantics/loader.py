@@ -38,6 +38,7 @@ from agentbox.semantics.program import (
 )
 from agentbox.semantics.registry import mark_unground
 from agentbox.semantics.state import AgentState
+from agentbox.semantics.stdlib.arith import java_seed
 from agentbox.semantics.terms import resolve
 
 __all__ = ["load_agent"]
@@ -68,9 +69,11 @@ def load_agent(
     extra_goals: Iterable[Struct] = (),
     tick: int = 1,
     max_depth: int = DEFAULT_MAX_DEPTH,
+    urls: dict[str, str] | None = None,
 ) -> AgentState:
     """The initial state of an agent running ``program`` (``max_depth``: how many rule calls
-    one query may nest, see :class:`~agentbox.semantics.program.AgentConfig`)."""
+    one query may nest; ``urls``: Jason's names of its source files; see
+    :class:`~agentbox.semantics.program.AgentConfig`)."""
     agent_name = name or (
         Path(program.source).stem if not program.source.startswith("<") else "agent"
     )
@@ -103,6 +106,7 @@ def load_agent(
         max_depth=max_depth,
         tick=tick,
         warnings=tuple(warnings),
+        urls=urls,
     )
     library = PlanLibrary.of(plans)
     q = Query(BeliefBase(), config.query_actions, functions)
@@ -113,11 +117,12 @@ def load_agent(
             clauses.append(item)
     clauses.extend(extra_beliefs)
     bb, events = add_clauses(bb, clauses, goals, q)
-    return AgentState(config, library, bb, tuple(events), rng=_seed(agent_name))
+    return AgentState(config, library, bb, tuple(events), rng=java_seed(_seed(agent_name)))
 
 
 def _seed(name: str) -> int:
-    """A reproducible seed for an agent's random numbers (reset with .set_random_seed)."""
+    """A reproducible seed for an agent's random numbers (reset with .set_random_seed; Jason's
+    ``new Random()`` seeds from the time)."""
     h = 0
     for ch in name:
         h = (h * 31 + ord(ch)) & 0xFFFFFFFF

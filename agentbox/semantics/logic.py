@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING, Any
 
 from agentbox.lang.ast import (
     NIL,
+    TRUE,
     And,
     BinOp,
     CodeTerm,
@@ -684,6 +685,22 @@ def _relational(r: RelExpr, s: Subst, q: Query) -> Iterator[Subst]:
     return iter(()) if s1 is None else iter((s1,))
 
 
+def _same(left: Term, right: Term) -> bool:
+    """``==``: equal terms; two plan terms are equal as Jason's ``Plan.equals`` has it — the
+    same trigger and body, labels not compared, and the contexts equal, or the right one
+    absent (``{+!g : c <- a} == {+!g <- a}``, not the other way round); ``: true`` is no
+    context (Jason's parser leaves it out)."""
+    if type(left) is CodeTerm and type(right) is CodeTerm:
+        a, b = left.code, right.code
+        if isinstance(a, Plan) and isinstance(b, Plan):
+            ca = None if a.context == TRUE else a.context
+            cb = None if b.context == TRUE else b.context
+            if cb is not None and ca != cb:
+                return False
+            return a.trigger == b.trigger and a.body == b.body
+    return left == right
+
+
 def _relation(r: RelExpr, s: Subst, q: Query) -> Subst | None:
     """The one answer of a relational expression, or None."""
     op = r.op
@@ -692,9 +709,9 @@ def _relation(r: RelExpr, s: Subst, q: Query) -> Subst | None:
     if op is RelOp.UNIFY:
         return unify(left, right, s, q)
     if op is RelOp.EQ:
-        return s if left == right else None
+        return s if _same(left, right) else None
     if op is RelOp.NE:
-        return s if left != right else None
+        return s if not _same(left, right) else None
     if op is RelOp.UNIV:
         return _univ(left, right, s, q)
     return s if compare(op, left, right) else None

@@ -49,8 +49,9 @@ from agentbox.lang.order import sorted_annots
 from agentbox.lang.parser import parse_term
 from agentbox.semantics.failure import generate_goal_deletion
 from agentbox.semantics.kernel import advance, proceed
+from agentbox.semantics.literals import fresh_names, name_anonymous
 from agentbox.semantics.state import Event, Intention, Message, Waiting
-from agentbox.semantics.terms import resolve, unify
+from agentbox.semantics.terms import free_vars, resolve, substitute, unify
 
 if TYPE_CHECKING:
     from agentbox.semantics.step import Step
@@ -191,6 +192,11 @@ def handle_message(step: Step, msg: Message) -> None:
             return
     # anything else is the goal !kqml_received(Sender, Performative, Content, MsgId), which
     # the agent's plans handle — its own first, then the default ones (agentbox.semantics.kqml)
+    if not content.ground:
+        # Jason's anonymous variables are variables: an answer binds them (``askOne t2(_)``
+        # answered by a plan for ``+?t2(X)`` gives ``t2(20)``); here they are named, #1...
+        named = name_anonymous(content, {})
+        content = substitute(named, fresh_names(free_vars(named)))
     received = Struct(KQML_RECEIVED, (atom(sender), atom(ilf), content, atom(msg.msg_id)))
     step.events += (Event(Trigger(TriggerOp.ADD, TriggerType.ACHIEVE, received)),)
 

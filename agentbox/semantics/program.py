@@ -128,6 +128,22 @@ DEFAULT_PLANS: dict[Key, tuple[CompiledPlan, ...]] = {}
 DEFAULT_PLANS_FROM = 1 << 40
 
 
+JAG_SLEEPING = atom("jag_sleeping")
+JAG_AWAKING = atom("jag_awaking")
+_JAG = frozenset({"jag_sleeping", "jag_awaking", "jag_shutting_down"})
+
+
+def _is_jag(t: Trigger) -> bool:
+    lit = t.literal
+    return (
+        t.op is TriggerOp.ADD
+        and t.type is TriggerType.BELIEF
+        and type(lit) is Struct
+        and lit.functor in _JAG
+        and lit.is_atom
+    )
+
+
 class PlanLibrary:
     """The plans of an agent, in order, indexed by trigger kind, functor and arity.
 
@@ -135,10 +151,13 @@ class PlanLibrary:
     kind and are merged into each lookup in plan order.
     """
 
-    __slots__ = ("_cache", "_hash", "_index", "_own", "_wild", "meta", "plans")
+    __slots__ = ("_cache", "_hash", "_index", "_own", "_wild", "jag", "meta", "plans")
 
     def __init__(self, plans: tuple[CompiledPlan, ...]) -> None:
         self.plans = plans
+        # some plan is for +jag_sleeping, +jag_awaking or +jag_shutting_down: the agent then
+        # announces when it falls asleep and wakes (Jason's PlanLibrary.hasJagPlans)
+        self.jag = any(_is_jag(p.plan.trigger) for p in plans)
         # some plan handles goal meta events (``^!g``): without one, posting them is skipped
         self.meta = any(p.op is TriggerOp.GOAL_STATE for p in plans) or any(
             k[0] is TriggerOp.GOAL_STATE for k in DEFAULT_PLANS
@@ -237,7 +256,10 @@ class AgentConfig:
     it can call, the interpreter's settings and, when the agent runs in a system that knows
     them, the names of the agents it can send messages to (``agents``; None: not known, any
     name is accepted). ``max_depth`` bounds the rule calls nested in one query: deeper, the
-    query fails with a ``recursion_limit`` error naming the rule."""
+    query fails with a ``recursion_limit`` error naming the rule. ``urls``: the name Jason
+    gives each source file of the agent (``file:./src/a.asl`` for ``src/a.asl`` read from a
+    project, as its ``SourcePath.fixPath``), for ``code_src`` annotations (:meth:`src`); a
+    file not in it is named as read."""
 
     __slots__ = (
         "agents",
@@ -248,6 +270,7 @@ class AgentConfig:
         "query_actions",
         "source",
         "tick",
+        "urls",
         "warnings",
     )
 
@@ -262,6 +285,7 @@ class AgentConfig:
         tick: int = 1,
         warnings: tuple[str, ...] = (),
         agents: frozenset[str] | None = None,
+        urls: dict[str, str] | None = None,
     ) -> None:
         self.name = name
         self.body_actions = body_actions
@@ -272,6 +296,11 @@ class AgentConfig:
         self.tick = tick
         self.warnings = warnings
         self.agents = agents
+        self.urls = urls or {}
+
+    def src(self, file: str) -> str:
+        """The name of the source file ``file`` in ``code_src`` annotations."""
+        return self.urls.get(file, file)
 
     def with_agents(self, agents: Iterable[str] | None) -> AgentConfig:
         """A copy knowing the names of the agents of its system (None: not known)."""
@@ -285,6 +314,7 @@ class AgentConfig:
             self.tick,
             self.warnings,
             frozenset(agents) if agents is not None else None,  # a frozenset is kept as it is
+            self.urls,
         )
 
 

@@ -80,7 +80,15 @@ from agentbox.semantics.step import (
     Option,
     Step,
 )
-from agentbox.semantics.terms import Subst, free_vars, resolve, settle, substitute, unify
+from agentbox.semantics.terms import (
+    Subst,
+    free_vars,
+    has_variables,
+    resolve,
+    settle,
+    substitute,
+    unify,
+)
 from agentbox.semantics.wake import atomic_blocked
 
 if TYPE_CHECKING:
@@ -648,7 +656,7 @@ def _change_belief(step: Step, i: Intention, im: IM, d: Deed) -> None:
         DeedKind.ADD_BEL_END,
         DeedKind.ADD_BEL_NEW_FOCUS,
     ):
-        bb, added = bb.add(lit, at_end=kind is DeedKind.ADD_BEL_END)
+        bb, added = bb.add(lit, at_end=kind is DeedKind.ADD_BEL_END, fresh=has_variables(lit))
         step.set_beliefs(bb)
         if added is not None:
             step.added += (added,)
@@ -672,11 +680,11 @@ def _change_belief(step: Step, i: Intention, im: IM, d: Deed) -> None:
 
 def _remove_belief(bb: Any, lit: Struct, s: Subst, q: Query) -> tuple[Any, Struct | None, Subst]:
     """Jason's brf for deletion: remove ``lit``'s annotations from the belief with its
-    arguments; failing that, when ``lit`` has free variables, from the first belief that
-    unifies with it. (The free variables were renamed for the event, so, as in Jason, the
-    plan's own variables are not bound by a deletion.)"""
-    bb2, removed = bb.remove(lit)
-    if removed is not None or lit.ground:
+    arguments when ``lit`` is ground; otherwise from the first belief that unifies with it
+    (Jason renames the free variables apart first, so no belief is ever equal to it: the first
+    one that unifies goes; and, as in Jason, the plan's own variables are not bound)."""
+    if lit.ground:
+        bb2, removed = bb.remove(lit)
         return bb2, removed, s
     bare = Struct(lit.functor, lit.args, (), lit.negated, lit.ns)
     for item in bb.predicate(lit.functor, len(lit.args), lit.negated, lit.ns):

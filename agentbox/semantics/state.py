@@ -433,6 +433,7 @@ class AgentState:
         "plans",
         "rng",
         "running",
+        "sleeping",
         "stopped",
         "waiting",
     )
@@ -453,6 +454,7 @@ class AgentState:
         stopped: bool = False,
         feedback: tuple[tuple[int, bool, str], ...] = (),
         heap: Any = None,
+        sleeping: bool = False,
     ) -> None:
         self.config = config
         self.plans = plans
@@ -470,6 +472,8 @@ class AgentState:
         self.feedback = feedback
         # objects of .set/.queue/.map, by number (Jason's are mutable Java objects)
         self.heap = heap if heap is not None else _EMPTY_HEAP
+        # it announced +jag_sleeping and not yet +jag_awaking (Jason's sleepingEvt)
+        self.sleeping = sleeping
         self._hash: int | None = None
 
     def replace(self, **changes: Any) -> AgentState:
@@ -489,6 +493,7 @@ class AgentState:
             "stopped": self.stopped,
             "feedback": self.feedback,
             "heap": self.heap,
+            "sleeping": self.sleeping,
         }
         fields.update(changes)
         return AgentState(**fields)
@@ -506,7 +511,8 @@ class AgentState:
         return tuple(out)
 
     def idle(self) -> bool:
-        """Nothing to do now or later: no events, intentions, pending actions or messages."""
+        """Nothing to do now or later: no events, intentions, pending actions or messages (and,
+        for an agent with plans for ``+jag_sleeping``, it has announced that it sleeps)."""
         return not (
             self.events
             or self.running
@@ -514,6 +520,7 @@ class AgentState:
             or self.waiting
             or self.mailbox
             or self.feedback
+            or (self.plans.jag and not self.sleeping)
         )
 
     def _key(self) -> tuple[object, ...]:
@@ -530,6 +537,7 @@ class AgentState:
             self.stopped,
             self.feedback,
             self.heap,
+            self.sleeping,
         )
 
     def __eq__(self, other: object) -> bool:

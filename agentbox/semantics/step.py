@@ -202,6 +202,7 @@ class Step:
         "selected",
         "sent",
         "services",
+        "sleeping",
         "stopped",
         "waiting",
     )
@@ -220,6 +221,7 @@ class Step:
     msg_seq: int  # the number of the last message it sent
     stopped: bool  # it ran .stopMAS
     heap: PMap[int, Any]  # the objects of .set, .queue and .map
+    sleeping: bool  # it announced +jag_sleeping, not yet +jag_awaking
     services: Any  # the run's directory facilitator, if it has one (not part of the state)
     # the record of the cycle: what was selected and run
     event: Event | None
@@ -255,6 +257,7 @@ class Step:
         s.msg_seq = state.msg_seq
         s.stopped = state.stopped
         s.heap = state.heap
+        s.sleeping = state.sleeping
         s.query = Query.of(state.beliefs, state.config)
         s.query.step = s
         s.fired = 0
@@ -349,6 +352,7 @@ class Step:
             self.stopped,
             self.feedback,
             self.heap,
+            self.sleeping,
         )
 
     def transition(self) -> Transition:

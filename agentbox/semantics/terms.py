@@ -52,6 +52,7 @@ __all__ = [
     "bind",
     "deref",
     "free_vars",
+    "has_variables",
     "is_fresh",
     "resolve",
     "resolve_code",
@@ -390,7 +391,7 @@ def _unify_code(a: CodeTerm, b: CodeTerm, s: Subst, ev: Evaluator | None) -> boo
         body_a: tuple[Any, ...] = a.code
         body_b: tuple[Any, ...] = b.code
         if _has_body_var(body_a) or _has_body_var(body_b):
-            return _unify_bodies(body_a, body_b, s, ev)
+            return _unify_bodies(body_a, body_b, s, ev, a.bare, b.bare)
     if type(a.code) is Plan and type(b.code) is Plan and (_open_plan(a.code) or _open_plan(b.code)):
         return _unify_plans(a.code, b.code, s, ev)
     shape_a, terms_a = skeleton(a)
@@ -447,7 +448,8 @@ def _unify_plans(a: Plan, b: Plan, s: Subst, ev: Evaluator | None) -> bool:
     cb = b.context if b.context is not None else true
     if not _unify(ca, cb, s, ev):
         return False
-    return _unify_code(CodeTerm(a.body), CodeTerm(b.body), s, ev)
+    # a plan's own body (Jason's isTerm false): what a variable takes of it shows bare
+    return _unify_code(CodeTerm(a.body, bare=True), CodeTerm(b.body, bare=True), s, ev)
 
 
 def _body_var(f: Any) -> Var | None:
@@ -461,20 +463,34 @@ def _has_body_var(body: tuple[Any, ...]) -> bool:
     return any(_body_var(f) is not None for f in body)
 
 
-def _unify_bodies(a: tuple[Any, ...], b: tuple[Any, ...], s: Subst, ev: Evaluator | None) -> bool:
-    """Formula by formula; a variable formula takes one formula, or, as the last, the rest."""
+def _unify_bodies(
+    a: tuple[Any, ...],
+    b: tuple[Any, ...],
+    s: Subst,
+    ev: Evaluator | None,
+    bare_a: bool = False,
+    bare_b: bool = False,
+) -> bool:
+    """Formula by formula, as Jason's ``Unifier`` does plan bodies: a variable formula takes
+    one formula (Jason's ``getHead``, shown without braces), or, as the last, the rest (shown
+    as the body it comes from); a last variable after a variable takes the empty body
+    (``{A; T} = {a}``), after another formula it needs one (``{a; T} = {a}`` fails)."""
     for n in range(max(len(a), len(b))):
         fa = a[n] if n < len(a) else None
         fb = b[n] if n < len(b) else None
         va = _body_var(fa) if fa is not None else None
         vb = _body_var(fb) if fb is not None else None
         if va is not None and n == len(a) - 1:
-            return _unify(va, CodeTerm(b[n:]), s, ev)
+            if fb is None and (n == 0 or _body_var(a[n - 1]) is None):
+                return False
+            return _unify(va, CodeTerm(b[n:], bare=bare_b), s, ev)
         if vb is not None and n == len(b) - 1:
-            return _unify(CodeTerm(a[n:]), vb, s, ev)
+            if fa is None and (n == 0 or _body_var(b[n - 1]) is None):
+                return False
+            return _unify(CodeTerm(a[n:], bare=bare_a), vb, s, ev)
         if fa is None or fb is None:
             return False
-        if not _unify(CodeTerm((fa,)), CodeTerm((fb,)), s, ev):
+        if not _unify(CodeTerm((fa,), bare=True), CodeTerm((fb,), bare=True), s, ev):
             return False
     return True
 
@@ -663,6 +679,38 @@ def _unify_expr(expr: Term, other: Term, s: Subst, ev: Evaluator | None) -> bool
 
 
 # ---- variables --------------------------------------------------------------------------------
+
+
+def has_variables(t: Term) -> bool:
+    """``t`` has a variable, anonymous ones included, also inside plan terms (whose ``ground``
+    is always false): Jason's ``isGround`` negated."""
+    if t.ground:
+        return False
+    stack: list[Any] = [t]
+    while stack:
+        x = stack.pop()
+        if x.ground:
+            continue
+        tx = type(x)
+        if tx is Var:
+            return True
+        if tx is Struct:
+            stack.extend(x.annots)
+            stack.extend(x.args)
+            if x.ns is not None:
+                stack.append(x.ns)
+        elif tx is ListTerm:
+            if x.tail is not None:
+                stack.append(x.tail)
+            stack.extend(x.items)
+        elif tx is BinOp or tx is RelExpr or tx is And or tx is Or:
+            stack.append(x.right)
+            stack.append(x.left)
+        elif tx is UnaryMinus or tx is Not:
+            stack.append(x.operand)
+        elif tx is CodeTerm:
+            stack.extend(code_terms(x))
+    return False
 
 
 def free_vars(t: Term, s: Subst | None = None, out: list[str] | None = None) -> list[str]:

@@ -4,17 +4,36 @@ Jason's ``canSleep`` — when nothing can happen before a deadline, the clock ma
 
 from __future__ import annotations
 
-from agentbox.lang.ast import Deed, ListTerm, Number, Struct, Term, Trigger, atom
+from agentbox.lang.ast import (
+    Deed,
+    ListTerm,
+    Number,
+    Struct,
+    Term,
+    Trigger,
+    TriggerOp,
+    TriggerType,
+    atom,
+)
 from agentbox.semantics.errors import ReasoningError
 from agentbox.semantics.failure import generate_goal_deletion
 from agentbox.semantics.kernel import advance
 from agentbox.semantics.logic import solve_first
-from agentbox.semantics.state import Intention, Waiting
+from agentbox.semantics.program import JAG_AWAKING, JAG_SLEEPING
+from agentbox.semantics.state import Event, Intention, Waiting
 from agentbox.semantics.step import WAKE, Step
 from agentbox.semantics.terms import Subst, resolve, settle, unify
 from agentbox.semantics.timers import AT, fire
 
-__all__ = ["atomic_blocked", "can_sleep", "start_cycle", "wake"]
+__all__ = [
+    "atomic_blocked",
+    "can_sleep",
+    "jag_events",
+    "jason_can_sleep",
+    "sleep_pending",
+    "start_cycle",
+    "wake",
+]
 
 
 def start_cycle(step: Step, jump: bool = True) -> None:
@@ -123,6 +142,34 @@ def atomic_blocked(step: Step) -> bool:
 
 
 def can_sleep(step: Step) -> bool:
+    """Jason's canSleep (:func:`jason_can_sleep`), unless the agent has still to announce that
+    it falls asleep (:func:`sleep_pending`): that takes one more cycle."""
+    return jason_can_sleep(step) and not (step.plans.jag and not step.sleeping)
+
+
+def sleep_pending(step: Step) -> bool:
+    """The agent has plans for ``+jag_sleeping``/``+jag_awaking`` and could sleep, but has not
+    announced it yet: its next cycle posts ``+jag_sleeping``, so it is not idle."""
+    return step.plans.jag and not step.sleeping and jason_can_sleep(step)
+
+
+def jag_events(step: Step) -> None:
+    """Jason's sleep events (``TransitionSystem.sense``, after the percepts and the mail are
+    in, before a message is handled): for an agent with plans for them, ``+jag_sleeping`` when
+    it can sleep and has not said so, ``+jag_awaking`` when it cannot and had said it slept;
+    each an external event."""
+    if not step.plans.jag:
+        return
+    if jason_can_sleep(step):
+        if not step.sleeping:
+            step.sleeping = True
+            step.events += (Event(Trigger(TriggerOp.ADD, TriggerType.BELIEF, JAG_SLEEPING)),)
+    elif step.sleeping:
+        step.sleeping = False
+        step.events += (Event(Trigger(TriggerOp.ADD, TriggerType.BELIEF, JAG_AWAKING)),)
+
+
+def jason_can_sleep(step: Step) -> bool:
     """Jason's canSleep: nothing can happen before a deadline — no messages or action results
     to take, and either an ``[atomic]`` intention waits in ``.wait`` (so nothing else may run)
     or there is no event and no running intention. A pending action keeps the agent awake

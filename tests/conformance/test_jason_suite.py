@@ -3,9 +3,9 @@ run under agentbox as Jason runs it (tools/jason_suite.py). The suite is Jason's
 outside version control: in ``third_party/jason-suite`` or the folder (or Jason checkout)
 named by ``JASON_SOURCES``; without it the test is skipped.
 
-Jason 3.3 reports ``#468 tests executed, #468 PASSED and #0 failed.``; agentbox's count is
-pinned here from below (see docs/semantics.md, "Differences from Jason", for why the counts
-differ), so that a regression shows."""
+Jason 3.3 reports ``#468 tests executed, #468 PASSED and #0 failed.``, and so does agentbox
+(see docs/semantics.md, "Differences from Jason"): the whole line is pinned, so that a
+regression shows."""
 
 from __future__ import annotations
 
@@ -17,8 +17,8 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-# the least number of tests agentbox passes today (of Jason's 468)
-PASSING_AT_LEAST = 375
+# Jason 3.3's summary, which agentbox's run gives too
+JASON = (468, 468, 0)
 
 
 def _tool() -> object:
@@ -48,5 +48,5 @@ def test_jason_suite() -> None:
     summaries = [m for m in map(tool.SUMMARY.search, output.splitlines()) if m]  # type: ignore[attr-defined]
     assert summaries, f"no summary (exit status {status}):\n{output[-3000:]}"
     executed, passed, failed = (int(g) for g in summaries[-1].groups())
-    assert passed >= PASSING_AT_LEAST, output[-3000:]
-    assert executed == passed + failed
+    assert (executed, passed, failed) == JASON, output[-3000:]
+    assert status == 0, output[-3000:]

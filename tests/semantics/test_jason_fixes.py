@@ -357,8 +357,11 @@ def test_a_plan_is_built_from_its_four_parts() -> None:
 
 
 def test_a_body_unifies_by_head_and_tail() -> None:
-    assert prints('{ H; R } = { a; b; c }; .print(H, " ", R)') == ["{ a } { b; c }"]
-    assert prints("{ .print(A); T } = { .print(1) }; .print(A, T)") == ["1{}"]
+    # Jason's Unifier: the head is one formula, shown without braces (getHead); the tail the
+    # rest of the body, shown as that body is; a tail after a formula needs one more formula
+    assert prints('{ H; R } = { a; b; c }; .print(H, " ", R)') == ["a { b; c }"]
+    assert prints('{ H; T } = { .print(1) }; .print(H, " ", T)') == [".print(1) {}"]
+    assert not holds("{ .print(A); T } = { .print(1) }")
     assert not holds("{ H; R } = {}")
 
 

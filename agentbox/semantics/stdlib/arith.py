@@ -6,11 +6,13 @@ and here a result that Jason's double holds as an integral value of an integral 
 (:class:`~agentbox.lang.ast.Number` turns one beyond 2**53 into the double it rounds to).
 Errors raise ``arithmetic_error``.
 
-Random numbers come from a splitmix64 generator whose whole state is the agent's integer
-``rng`` (``step.rng``): every run with the same seed draws the same numbers. The seed starts
-from the agent's name and ``.set_random_seed(N)`` sets it to N; the numbers differ from the
-ones Java's ``Random`` would give for the same seed. Outside a reasoning cycle (a query with no
-step) a fixed seed is used and nothing is remembered, so every draw is the same number.
+Random numbers come from the generator of Java's ``java.util.Random`` (a 48-bit linear
+congruential one), whose whole state is the agent's integer ``rng`` (``step.rng``): every run
+with the same seed draws the same numbers, and ``.set_random_seed(N)`` then ``.random``,
+``math.random`` give the numbers Jason gives after the same seed. Without
+``.set_random_seed`` the seed comes from the agent's name (Jason's is the time: a different
+sequence each run). Outside a reasoning cycle (a query with no step) a fixed seed is used and
+nothing is remembered, so every draw is the same number.
 
 The clock is the logical clock ``step.clock`` in milliseconds; ``.date`` and ``.time`` read it
 as milliseconds since :data:`EPOCH`, 2000-01-01 00:00:00 UTC (time 0 is that instant).
@@ -37,9 +39,8 @@ from agentbox.semantics.stdlib.terms import (
 )
 from agentbox.semantics.terms import Subst, resolve, unify
 
-__all__ = ["EPOCH", "FALLBACK_SEED", "next_double", "next_int", "splitmix64"]
+__all__ = ["EPOCH", "FALLBACK_SEED", "java_next", "java_seed", "next_double", "next_int"]
 
-MASK64 = (1 << 64) - 1
 FALLBACK_SEED = 0x5EED
 EPOCH = datetime(2000, 1, 1, tzinfo=UTC)
 
@@ -50,31 +51,53 @@ _DOUBLE_MAX = 1.7976931348623157e308
 
 # ---- random numbers ---------------------------------------------------------------------------
 
-
-def splitmix64(state: int) -> tuple[int, int]:
-    """One step of splitmix64: the next state and a 64-bit output."""
-    state = (state + 0x9E3779B97F4A7C15) & MASK64
-    z = state
-    z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & MASK64
-    z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) & MASK64
-    return state, z ^ (z >> 31)
+# java.util.Random: a 48-bit linear congruential generator (its documented algorithm, Knuth's
+# TAOCP 3.2.1), so that a seed gives the numbers Jason's .random and math.random give
+_MULTIPLIER = 0x5DEECE66D
+_ADDEND = 0xB
+MASK48 = (1 << 48) - 1
 
 
-def _draw(step: Any) -> int:
-    if step is None:
-        return splitmix64(FALLBACK_SEED)[1]
-    step.rng, out = splitmix64(step.rng & MASK64)
+def java_seed(seed: int) -> int:
+    """The state of ``java.util.Random(seed)`` (``setSeed``: the seed scrambled, 48 bits)."""
+    return (seed ^ _MULTIPLIER) & MASK48
+
+
+def java_next(state: int, bits: int) -> tuple[int, int]:
+    """``Random.next(bits)``: the next state and the top ``bits`` bits of it, as Java's
+    (signed) int."""
+    state = (state * _MULTIPLIER + _ADDEND) & MASK48
+    out = state >> (48 - bits)
+    if bits == 32 and out >= 1 << 31:
+        out -= 1 << 32
+    return state, out
+
+
+def _next(step: Any, bits: int) -> int:
+    if step is None:  # outside a cycle: always the first number of the fallback seed
+        return java_next(java_seed(FALLBACK_SEED), bits)[1]
+    step.rng, out = java_next(step.rng & MASK48, bits)
     return out
 
 
 def next_double(step: Any) -> float:
-    """A number in [0, 1) from ``step``'s generator (advancing it)."""
-    return (_draw(step) >> 11) * (1.0 / (1 << 53))
+    """A number in [0, 1) from ``step``'s generator (advancing it): ``Random.nextDouble``."""
+    high = _next(step, 26)
+    return ((high << 27) + _next(step, 27)) * (1.0 / (1 << 53))
 
 
 def next_int(step: Any, n: int) -> int:
-    """An integer in [0, n) from ``step``'s generator (advancing it)."""
-    return (_draw(step) * n) >> 64
+    """An integer in [0, n) from ``step``'s generator (advancing it): ``Random.nextInt(n)``."""
+    r = _next(step, 31)
+    m = n - 1
+    if n & m == 0:  # a power of two
+        return (n * r) >> 31
+    u = r
+    while True:
+        r = u % n
+        if u - r + m < 1 << 31:  # Java's int: u - r + m does not overflow
+            return r
+        u = _next(step, 31)
 
 
 def _random_answers(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
@@ -138,14 +161,15 @@ def random_body(call: Call) -> Iterator[Subst]:
 
 @body_action(".set_random_seed")
 def set_random_seed(call: Call) -> bool:
-    """``.set_random_seed(+N)``: the agent's generator restarts from seed N, so the numbers
-    that follow are the same in every run."""
+    """``.set_random_seed(+N)``: the agent's generator restarts from seed N (Java's
+    ``Random.setSeed``), so the numbers that follow are the same in every run and the same as
+    Jason's."""
     check_arity(".set_random_seed", call.args, 1)
     seed = call.args[0]
     if type(seed) is not Number:
         raise wrong_argument(".set_random_seed", f"the seed must be a number (not '{show(seed)}')")
     step: Any = call.step
-    step.rng = int(number_value(seed)) & MASK64
+    step.rng = java_seed(int(number_value(seed)))  # Java's (long) cast: the value truncated
     return True
 
 

@@ -32,6 +32,7 @@ from agentbox.semantics.errors import IA_FAILED, INTERNAL_ACTION, WRONG_ARGUMENT
 from agentbox.semantics.failure import generate_goal_deletion
 from agentbox.semantics.goal_states import goal_finished, goal_state
 from agentbox.semantics.kernel import advance, clr_int
+from agentbox.semantics.literals import name_anonymous
 from agentbox.semantics.logic import Query, solve_first
 from agentbox.semantics.registry import body_action, internal_action
 from agentbox.semantics.state import IM, Event, Intention, Waiting
@@ -430,39 +431,100 @@ def wait(call: Call) -> bool:
 _SUSPENDABLE = frozenset({"wait", "event", "condition"})
 
 
+class _FirstMatch:
+    """Jason's ``Intention.hasTrigger(g, un)`` as ``.suspend`` and ``.resume`` call it: with the
+    internal action's own unifier, so the first intention (or event) that has the goal binds
+    its variables — anonymous ones too, as Jason's ``_`` is a variable — and the later ones
+    must have the same goal: ``.resume(g(_))`` resumes the intentions of one ``g(N)``, and
+    ``.resume(g(X))`` binds ``X``. The goal's variables are renamed apart from the other
+    intentions' (canonical ``#k`` names are shared by unrelated intentions)."""
+
+    __slots__ = ("b", "goal", "names", "q", "renamed")
+
+    def __init__(self, goal: Term, q: Query) -> None:
+        back: dict[str, Term] = {}
+        named = name_anonymous(goal, back)
+        names = free_vars(named)
+        self.renamed = q.fresh(names)
+        self.goal = substitute(named, self.renamed)
+        self.names = [n for n in names if n not in back]  # the caller's own variables
+        self.q = q
+        self.b: Subst = {}
+
+    def literal(self, lit: Term) -> bool:
+        """The goal unifies with ``lit`` (an achievement goal's literal); if so its variables
+        keep the values found (those that are ground: the rest of ``lit`` is another plan's)."""
+        b1 = unify(self.goal, lit, self.b, self.q)
+        if b1 is None:
+            return False
+        for v in self.renamed.values():
+            name = v.name  # type: ignore[attr-defined]
+            if name not in self.b:
+                value = resolve(v, b1, self.q)
+                if value.ground:
+                    self.b[name] = value
+        return True
+
+    def event(self, e: Event) -> bool:
+        t = e.trigger
+        return t.type is TriggerType.ACHIEVE and t.is_addition and self.literal(t.literal)
+
+    def intention(self, i: Intention) -> bool:
+        """``i`` has the goal: its intended means from the top down (``hasTrigger``)."""
+        for im in reversed(i.ims):
+            t = im.trigger
+            if t.type is TriggerType.ACHIEVE and t.is_addition and self.literal(t.literal):
+                return True
+        return False
+
+    def bind(self, call: Call) -> None:
+        """The caller's variables get the values the matches gave them."""
+        s = call.subst
+        for name in self.names:
+            value = self.b.get(self.renamed[name].name)  # type: ignore[attr-defined]
+            if value is not None:
+                s1 = unify(Var(name), value, s, self.q)
+                if s1 is not None:
+                    s = s1
+        call.subst = s
+
+
 @body_action(".suspend", context=False)
 def suspend(call: Call) -> bool:
     """``.suspend(G)``: the intentions that have ``G`` wait until ``.resume(G)``; without
     argument, the current intention. As Jason's ``suspend``: running intentions, those in a
     ``.wait`` (resumed, they wait again for what is left of it), those in an event (the event
-    waits too) and the current one, which goes on past its ``.suspend`` when resumed.
-    Intentions waiting for an action's result or an answer, and events ``+!G`` without an
-    intention, are not suspended (see docs/stdlib.md)."""
+    waits too) and the current one, which goes on past its ``.suspend`` when resumed; the
+    first one found binds ``G``'s variables (:class:`_FirstMatch`), in Jason's order: waiting,
+    running, the current one, events. Intentions waiting for an action's result or an answer
+    are not suspended (see docs/stdlib.md)."""
     step = call.step
     if not call.args:
         call.suspend("suspended", 0, None)
         return True
     goal = _one_goal(call)
     q = call.query
+    m = _FirstMatch(goal, q)
     waiting = [
         Waiting(w.intention, "suspended", 0, w)
-        if w.reason in _SUSPENDABLE and _goal_index(w.intention, goal, q) is not None
+        if w.reason in _SUSPENDABLE and w.intention is not TIMER and m.intention(w.intention)
         else w
         for w in step.waiting
     ]
     keep: list[Intention] = []
     for i in step.running:
-        if _goal_index(i, goal, q) is not None:
+        if m.intention(i):
             waiting.append(Waiting(i, "suspended", 0, goal))
         else:
             keep.append(i)
     step.running = tuple(keep)
+    current = call.intention is not None and m.intention(call.intention)
     events: list[Event] = []
     for e in step.events:
         ei = e.intention
-        if ei is not None and (_event_is_goal(e, goal, q) or _goal_index(ei, goal, q) is not None):
+        if ei is not None and (m.event(e) or m.intention(ei)):
             waiting.append(Waiting(ei, "suspended", 0, e))
-        elif ei is None and _event_is_goal(e, goal, q):  # !!G not yet handled: it waits too
+        elif ei is None and m.event(e):  # !!G not yet handled: it waits too
             waiting.append(Waiting(TIMER, "suspended", 0, e))
         else:
             events.append(e)
@@ -471,10 +533,12 @@ def suspend(call: Call) -> bool:
         if w.intention is TIMER and type(w.key) is Event and w.key.trigger.is_goal:
             goal_state(step, w.key.trigger, "suspended")
     step.waiting = tuple(waiting)
+    m.bind(call)
+    goal = resolve(goal, call.subst, q)
     for w in waiting:  # ^!g[state(suspended)] for the goal in each intention set aside
         if w.reason == "suspended" and (w.key is goal or type(w.key) is Waiting):
             _goal_state_of(step, w.intention, goal, "suspended")
-    if _goal_index(call.intention, goal, q) is not None:
+    if current:
         _goal_state_of(step, call.intention, goal, "suspended")
         call.suspend("suspended", 0, None)  # resumed past this .suspend
     return True
@@ -491,25 +555,36 @@ def _goal_state_of(step: Step, i: Intention, goal: Term, state: str) -> None:
 @body_action(".resume")
 def resume(call: Call) -> bool:
     """``.resume(G)``: suspended intentions that have ``G`` go on: back to the queue, to what
-    they were waiting for, or their event back to the queue of events."""
+    they were waiting for, or their event back to the queue of events. As Jason's, the
+    suspended intentions are looked at first, then the suspended events, and the first one
+    found binds ``G``'s variables (:class:`_FirstMatch`)."""
     goal = _one_goal(call)
     step = call.step
     q = call.query
-    keep: list[Waiting] = []
-    for w in step.waiting:
+    m = _FirstMatch(goal, q)
+    chosen: set[int] = set()
+    for k, w in enumerate(step.waiting):  # Jason's PI
+        if w.reason == "suspended" and _suspended_event(w) is None and m.intention(w.intention):
+            chosen.add(k)
+    for k, w in enumerate(step.waiting):  # Jason's PE
         e = _suspended_event(w)
-        if w.reason != "suspended" or not (
-            _goal_index(w.intention, goal, q) is not None
-            or (e is not None and _event_is_goal(e, goal, q))
+        if e is not None and (
+            m.event(e) or (w.intention is not TIMER and m.intention(w.intention))
         ):
+            chosen.add(k)
+    m.bind(call)
+    keep: list[Waiting] = []
+    for k, w in enumerate(step.waiting):
+        if k not in chosen:
             keep.append(w)
             continue
+        e = _suspended_event(w)
         i = w.intention
         key = w.key
         if i is TIMER and e is not None:  # a suspended !!G event
             goal_state(step, e.trigger, "resumed")
         else:
-            _goal_state_of(step, i, goal, "resumed")
+            _goal_state_of(step, i, resolve(goal, call.subst, q), "resumed")
         if key is None:  # suspended at its own .suspend: it goes on past it
             step.running += (i.replace_top(advance(i.top)),)
         elif e is not None:
@@ -553,9 +628,14 @@ def _current(q: Query) -> list[Intention]:
 
 @internal_action(".desire")
 def desire(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
-    """``.desire(G)``: ``G`` is a desire — the event being handled or an event waiting is
-    ``+!G``, or an intention has ``G`` (Jason's ``desire.allDesires``)."""
+    """``.desire(G[, I])``: ``G`` is a desire — the event being handled, an event waiting or
+    one set aside by ``.suspend`` is ``+!G``, or an intention (suspended ones too) has ``G``
+    (Jason's ``desire.allDesires``); ``I``: the intention's number (an event without an
+    intention answers whatever ``I`` is, as Jason's ``testEvent``)."""
+    if not 1 <= len(args) <= 2:
+        raise ReasoningError(WRONG_ARGUMENTS, ".desire takes one or two arguments")
     goal = args[0]
+    ident = args[1] if len(args) == 2 else None
     step = q.step
     if step is None:
         return
@@ -563,25 +643,56 @@ def desire(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
     if step.event is not None:
         events.insert(0, step.event)
     # and the events set aside by .suspend (Jason's pending events)
-    events.extend(w.key for w in step.waiting if w.intention is TIMER and type(w.key) is Event)
+    events.extend(w.key for w in step.waiting if _suspended_event(w) is not None)
     for e in events:
         t = e.trigger
         if t.type is TriggerType.ACHIEVE and t.is_addition:
             s1 = unify(goal, t.literal, s, q)
+            if s1 is not None and ident is not None and e.intention is not None:
+                s1 = unify(ident, Number(shown_id(e.intention)), s1, q)
             if s1 is not None:
                 yield s1
-    yield from intend(args, s, q)
+    yield from _intended(goal, ident, s, q, suspended=True)
 
 
 @internal_action(".intend")
 def intend(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
-    """``.intend(G)``: some intention has a plan for the goal ``G``; one answer per intention,
-    its topmost such plan (Jason's ``intend.allIntentions``)."""
-    goal = args[0]
-    for i in _current(q):
-        s1 = _topmost_goal(i, goal, s, q)
-        if s1 is not None:
-            yield s1
+    """``.intend(G[, I])``: an intention that is not suspended has a plan for the goal ``G``;
+    one answer per such plan, each intention's from the top down (Jason 3's
+    ``intend.allIntentions``, which leaves out suspended intentions); ``I``: the intention's
+    number."""
+    if not 1 <= len(args) <= 2:
+        raise ReasoningError(WRONG_ARGUMENTS, ".intend takes one or two arguments")
+    return _intended(args[0], args[1] if len(args) == 2 else None, s, q, suspended=False)
+
+
+def _suspended_ids(step: Step) -> set[int]:
+    """The intentions set aside by ``.suspend`` (Jason's ``Intention.isSuspended``)."""
+    return {
+        w.intention.iid
+        for w in step.waiting
+        if w.reason == "suspended" and w.intention is not TIMER
+    }
+
+
+def _intended(
+    goal: Term, ident: Term | None, s: Subst, q: Query, *, suspended: bool
+) -> Iterator[Subst]:
+    step = q.step
+    if step is None:
+        return
+    skip = set() if suspended else _suspended_ids(step)
+    for i in _all_intentions(step):
+        if i.iid in skip:
+            continue
+        for im in reversed(i.ims):
+            t = im.trigger
+            if t.type is TriggerType.ACHIEVE and t.is_addition:
+                s1 = unify(goal, t.literal, s, q)
+                if s1 is not None and ident is not None:
+                    s1 = unify(ident, Number(shown_id(i)), s1, q)
+                if s1 is not None:
+                    yield s1
 
 
 @internal_action(".suspended")
@@ -625,40 +736,68 @@ def _state_of(i: Intention, step: Step) -> Term:
 
 
 def _im_term(im: IM, q: Query) -> Term:
-    """``im(Label, {Trigger}, {RestOfBody}, [map("Var", Value), ...])`` as Jason describes an
+    """``im(Label, {Trigger}, {RestOfBody}, [map(Var, Value), ...])`` as Jason describes an
     intended means (``IntendedMeans.getAsTerm``); loops in progress show as the loop itself.
 
-    Trigger and body show the intention's bindings applied, and the variables still free in
-    them, or in the values, are made anonymous (``_X``), as Jason makes them in the body: they
-    belong to another plan, so they must not bind the asker's. For the same reason the map
-    names the variables with strings."""
+    The rest of the body is the plan's code as written, without the intention's bindings (they
+    are in the map), its variables renamed to fresh anonymous ones (``_5X`` for ``X``), as
+    Jason's ``makeVarsAnnon``: they belong to another plan and must not bind the asker's, and
+    two answers never share one. The map names each variable with a fresh anonymous variable
+    too (Jason's ``Unifier.getAsTerm``), its value with the variables still free in it made
+    anonymous. The trigger shows the intention's bindings, its free variables anonymous (in
+    Jason they are the event's, already renamed apart)."""
     rest = tuple(getattr(f, "stmt", f) for f in im.body) if im.body is not None else ()
-    trigger = resolve_code(CodeTerm(im.trigger), im.subst, q)
-    body = resolve_code(CodeTerm(rest), im.subst, q)
+    # (nothing is evaluated: Jason clones the trigger and the values, a function call in them
+    # — math.random in a plan term — is not called again)
+    trigger = resolve_code(CodeTerm(im.trigger), im.subst, None)
+    body = CodeTerm(rest)
     bindings = tuple(
-        Struct("map", (String(name), _anonymous(resolve(Var(name), im.subst, q))))
+        Struct(
+            "map",
+            (_fresh_anonymous(name, q), _anonymous(resolve(Var(name), im.subst, None))),
+        )
         for name in sorted(im.subst)
         if name[:1].isupper()
     )
     return Struct(
         "im",
         (
-            im_label(im.plan.name, im.plan.plan),
+            im_label(im.plan.name, im.plan.plan, q),
             substitute_code(trigger, _anonymous_names(code_terms(trigger))),
-            substitute_code(body, _anonymous_names(code_terms(body))),
+            substitute_code(body, _fresh_names(code_terms(body), q)),
             ListTerm(bindings),
         ),
     )
 
 
-def im_label(name: str, plan: Plan) -> Struct:
+def _fresh_anonymous(name: str, q: Query) -> Var:
+    """A fresh anonymous variable named after ``name``, as Jason's ``UnnamedVar.create``
+    (``_5X``): numbered by the query, so two made in one reasoning step differ."""
+    q.counter += 1
+    return Var(f"_{q.counter}{name.lstrip('#')}")
+
+
+def _fresh_names(terms: Iterable[Term], q: Query) -> dict[str, Term]:
+    """A renaming of the free variables of ``terms`` to fresh anonymous ones."""
+    names: list[str] = []
+    for t in terms:
+        free_vars(t, None, names)
+    return {n: _fresh_anonymous(n, q) for n in names if n[0] != "_"}
+
+
+def im_label(name: str, plan: Plan, q: Query) -> Struct:
     """A plan's label as Jason's ``.intention`` shows it: its annotations and where the plan is
-    written, ``code_src("file")`` and ``code_line(N)`` (``IntendedMeans.getAsTerm``,
-    ``Literal.addSourceInfoAsAnnots``; ``no_code`` when unknown)."""
+    written, ``code_src("file")`` (the file as Jason names it: ``AgentConfig.src``) and
+    ``code_line(N)`` (``IntendedMeans.getAsTerm``, ``Literal.addSourceInfoAsAnnots``;
+    ``no_code`` when unknown)."""
     annots = list(plan.annots)
     loc = plan.loc
     if not any(type(a) is Struct and a.functor == "code_src" for a in annots):
-        src: Term = String(loc.file) if loc is not None and loc.file else atom("no_code")
+        src: Term = (
+            String(q.step.config.src(loc.file) if q.step is not None else loc.file)
+            if loc is not None and loc.file
+            else atom("no_code")
+        )
         annots.append(Struct("code_src", (src,)))
     if not any(type(a) is Struct and a.functor == "code_line" for a in annots):
         line: Term = Number(loc.line) if loc is not None else atom("no_code")

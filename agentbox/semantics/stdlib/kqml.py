@@ -7,8 +7,9 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 import agentbox.semantics.kqml  # noqa: F401  (the default plans for messages)
-from agentbox.lang.ast import CodeTerm, ListTerm, Plan, Struct, Term, Var, atom
+from agentbox.lang.ast import CodeTerm, ListTerm, Plan, Struct, Term, atom
 from agentbox.lang.order import sorted_annots
+from agentbox.semantics.literals import name_anonymous
 from agentbox.semantics.logic import Query, matches
 from agentbox.semantics.messages import nested_source
 from agentbox.semantics.registry import internal_action
@@ -73,7 +74,7 @@ def kqml_bel_no_source_self(args: tuple[Term, ...], s: Subst, q: Query) -> Itera
     if type(c) is not Struct:
         return
     back: dict[str, Term] = {}
-    named = _name_anonymous(c, back)  # so that an answer binds them, as Jason's Unifier does
+    named = name_anonymous(c, back)  # so that an answer binds them, as Jason's Unifier does
     assert type(named) is Struct
     plain = named.with_annots(()) if named.annots else named
     for s1, fact in matches(named, s, q):
@@ -89,32 +90,3 @@ def kqml_bel_no_source_self(args: tuple[Term, ...], s: Subst, q: Query) -> Itera
         r = unify(args[1], answer, s, q)
         if r is not None:
             yield r
-
-
-def _name_anonymous(t: Term, back: dict[str, Term]) -> Term:
-    """``t`` with each anonymous variable (``_``, ``_X``: every occurrence distinct) a named
-    one; ``back`` gets the renaming back, for what stays unbound."""
-    if t.ground:
-        return t
-    if type(t) is Var:
-        if t.name[0] != "_":
-            return t
-        new = Var(f"#ask{len(back) + 1}", t.annots, t.negated, t.ns, t.loc)
-        back[new.name] = Var("_")
-        return new
-    if type(t) is Struct:
-        return Struct(
-            t.functor,
-            tuple(_name_anonymous(a, back) for a in t.args),
-            sorted_annots(_name_anonymous(a, back) for a in t.annots) if t.annots else (),
-            t.negated,
-            t.ns,
-            t.loc,
-        )
-    if type(t) is ListTerm:
-        return ListTerm(
-            tuple(_name_anonymous(i, back) for i in t.items),
-            _name_anonymous(t.tail, back) if t.tail is not None else None,
-            t.loc,
-        )
-    return t

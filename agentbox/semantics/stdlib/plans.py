@@ -353,6 +353,22 @@ def list_plans(call: Call) -> bool:
     return True
 
 
+@body_action(".list_rules")
+def list_rules(call: Call) -> bool:
+    """``.list_rules`` prints every rule of the belief base, a rule per line, as Jason's
+    ``list_rules.java`` logs them (``Rule.toString``): the head with its annotations —
+    ``source(self)`` for the agent's own — then ``:-`` and the body as Jason writes formulas
+    (``p(X,Y)[source(self)] :- (Y = (X+1))``)."""
+    check_arity(".list_rules", call.args, 0, 0)
+    for item in call.step.beliefs:
+        if isinstance(item, Rule):
+            head = item.head
+            if not has_source(head):
+                head = head.with_annots(sorted_annots((*head.annots, SOURCE_SELF)))
+            call.step.outputs += (f"{jason_text(head)} :- {jason_text(item.body)}",)
+    return True
+
+
 @body_action(".include")
 def include(call: Call) -> bool:
     """``.include(File)``, ``.include(File, NS)``: load the file's beliefs, rules, plans and

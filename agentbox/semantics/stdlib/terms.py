@@ -13,10 +13,22 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from agentbox.lang.ast import CodeTerm, ListTerm, Number, Rule, String, Struct, Term, Var, atom
+from agentbox.lang.ast import (
+    CodeTerm,
+    ListTerm,
+    Number,
+    Rule,
+    String,
+    Struct,
+    Term,
+    Var,
+    atom,
+    is_literal_atom,
+)
 from agentbox.lang.errors import AgentSpeakSyntaxError
 from agentbox.lang.parser import parse_term
 from agentbox.lang.printer import jason_text
+from agentbox.semantics.code import code_terms
 from agentbox.semantics.errors import INTERNAL_ACTION, ReasoningError
 from agentbox.semantics.logic import Query
 from agentbox.semantics.registry import internal_action
@@ -109,16 +121,18 @@ def is_atom(t: Term) -> bool:
 
 
 def is_literal(t: Term) -> bool:
-    """Jason's ``isLiteral``: atoms and ``[~]p(args)[annots]``; not lists, strings, numbers."""
-    return type(t) is Struct and object_kind(t) is None
+    """Jason's ``isLiteral``: atoms and ``[~]p(args)[annots]``, and plan terms (``{+!g <- a}``,
+    ``{a :- b}``, ``{a; b}``: Java ``Structure``s); not lists, strings, numbers."""
+    return (type(t) is Struct and object_kind(t) is None) or type(t) is CodeTerm
 
 
 def is_structure(t: Term) -> bool:
     """Jason's ``isStructure``: literals with arguments, annotations or ``~``, and lists; an
-    atom is not a structure (Jason's ``Atom`` class)."""
-    if type(t) is ListTerm:
+    atom is not a structure (Jason's ``Atom`` class) unless it is one Jason's parser keeps a
+    literal (``Z = atom``: :func:`~agentbox.lang.ast.is_literal_atom`); plan terms are."""
+    if type(t) is ListTerm or type(t) is CodeTerm:  # plan terms are Java Structures
         return True
-    return type(t) is Struct and not is_atom(t) and object_kind(t) is None
+    return type(t) is Struct and (not is_atom(t) or is_literal_atom(t)) and object_kind(t) is None
 
 
 def _test(s: Subst, ok: bool) -> Iterator[Subst]:
@@ -172,8 +186,19 @@ def list_(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
 
 @internal_action(".ground")
 def ground(args: tuple[Term, ...], s: Subst, q: Query) -> Iterator[Subst]:
-    """``.ground(+T)``: T has no free variable."""
-    return _test(s, _one(".ground", args, s, q).ground)
+    """``.ground(+T)``: T has no free variable (a plan term neither, as Jason's ``isGround``;
+    a rule term never is)."""
+    return _test(s, is_ground(_one(".ground", args, s, q)))
+
+
+def is_ground(t: Term) -> bool:
+    """Jason's ``isGround``: no free variable; for a plan term, none in its code (a rule term
+    is never ground: Jason's ``Rule`` does not say so)."""
+    if type(t) is CodeTerm:
+        if isinstance(t.code, Rule):
+            return False
+        return all(x.ground for x in code_terms(t))
+    return t.ground
 
 
 def type_names(t: Term) -> list[str]:
@@ -205,7 +230,7 @@ def type_names(t: Term) -> list[str]:
             kinds.append("plan")
     if obj == "queue":
         kinds.append("queue")
-    if t.ground:
+    if is_ground(t):
         kinds.append("ground")
     if tt is Var:
         kinds.append("free")

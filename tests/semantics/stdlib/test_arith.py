@@ -9,7 +9,7 @@ import pytest
 from agentbox.lang.ast import ListTerm, Number, String, atom
 from agentbox.semantics import registry
 from agentbox.semantics.errors import ReasoningError
-from agentbox.semantics.stdlib.arith import next_double, next_int, splitmix64
+from agentbox.semantics.stdlib.arith import java_next, java_seed, next_double, next_int
 from tests.semantics.stdlib.helpers import FakeStep, ask, error, failure, prints, query
 
 
@@ -113,12 +113,11 @@ class TestLengthFunction:
 
 
 class TestRandom:
-    def test_generator_is_splitmix64(self) -> None:
-        # reference values of splitmix64 from seed 0
-        state, out = splitmix64(0)
-        assert out == 0xE220A8397B1DCDAF
-        state, out = splitmix64(state)
-        assert out == 0x6E789E6AA1B965F4
+    def test_generator_is_java_util_random(self) -> None:
+        # new java.util.Random(0).nextInt(), twice
+        state, out = java_next(java_seed(0), 32)
+        assert out == -1155484576
+        assert java_next(state, 32)[1] == -723955400
 
     def test_draws_advance_the_state(self) -> None:
         step = FakeStep(rng=42)

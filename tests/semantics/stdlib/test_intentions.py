@@ -609,12 +609,13 @@ class TestDesireIntend:
         r = stalled("!g. !k.\n+!g <- act.\n+!k <- .findall(X, .intend(X), L); .print(L).\n")
         assert r.outputs == ["[k[source(self)],g[source(self)]]"]
 
-    def test_one_answer_per_intention_its_topmost_goal(self) -> None:
+    def test_one_answer_per_plan_from_the_top(self) -> None:
+        # Jason 3.3 (intend.allIntentions): every plan of the intention for the goal
         r = run(
             "!g(1).\n+!g(N) : N < 3 <- !g(N+1); .print(N).\n"
             "+!g(3) <- .findall(X, .intend(g(X)), L); .print(L).\n"
         )
-        assert r.outputs[0] == "[3]"
+        assert r.outputs[0] == "[3,2,1]"
 
     def test_in_the_context_of_the_goal_it_is_desired(self) -> None:
         r = run("!g.\n+!g : .desire(g) <- .print(desired).\n+!g <- .print(not_desired).\n")
@@ -641,10 +642,12 @@ class TestIntention:
             "+!h(A) <- .intention(I, S, [im(_, T1, _, M1), im(_, T2, B2, M2)], current);\n"
             '          .print(I, " ", S); .print(T1, " ", M1); .print(T2, " ", B2, " ", M2).\n'
         )
+        # IntendedMeans.getAsTerm: the body as written, fresh anonymous variables (also in
+        # the map's keys); Jason 3.3 printed the same
         assert r.outputs == [
             "1 running",
-            '{ +!h(5)[source(self)] } [map("A",5)]',
-            '{ +!g[source(self)] } { !h(5) } [map("X",5)]',
+            "{ +!h(5)[source(self)] } [map(_1A,5)]",
+            "{ +!g[source(self)] } { !h(_10X) } [map(_9X,5)]",
         ]
 
     def test_the_state_of_an_intention_waiting_for_an_action(self) -> None:
