@@ -10,13 +10,17 @@ the search then ends with the same verdict and counts as an uninterrupted one.
 States are pickled with the objects of the initial states (plans, compiled code, the world's
 tables) replaced by their position in a walk of the initial states, which the resumed
 process repeats on its own copy of the system: they are stored once, not per state, and
-compiled closures need not pickle. Fingerprints are Python hashes, so both runs must use the
-same hash seed: the checkpoint records `PYTHONHASHSEED` and a probe hash, and refuses to
-resume under another seed (the command lines set the seed themselves).
+compiled closures need not pickle. Fingerprints are Python hashes, so both runs must hash
+alike: the same hash seed, and (under Python 3.11, where `hash(None)` is `None`'s address, so
+that every term with a `None` field hashes differently in another process) the same address
+of `None`, which a process gets by running without address-space randomisation. The command
+lines re-run themselves so (`fix_hash_seed`); the checkpoint records the seed and a probe
+hash that holds a `None`, and refuses to resume where either differs.
 """
 
 from __future__ import annotations
 
+import ctypes
 import io
 import json
 import os
@@ -32,8 +36,10 @@ from typing import Any
 
 from checker.system import TransitionSystem
 
-PROBE = "checker-checkpoint-probe"
+PROBE = ("checker-checkpoint-probe", None)  # its hash: the seed's and None's address
 _PRIMITIVE = (str, bytes, int, float, bool, type(None), complex, type)
+_CONTAINERS = (tuple, list, dict, set, frozenset)
+ADDR_NO_RANDOMIZE = 0x0040000  # Linux's personality flag (sys/personality.h)
 
 
 class CheckpointError(ValueError):
@@ -78,6 +84,8 @@ def _sign(obj: Any) -> object:
     """What identifies an object across processes: its type, and its hash when that is a
     value's (so that a walk in another order is detected, never read back wrongly)."""
     kind = type(obj)
+    if kind in _CONTAINERS:  # their members are walked, and signed, one by one (a tuple's
+        return (kind.__qualname__, len(obj))  # hash may hold an object's address)
     hashing: object = kind.__hash__
     if hashing is object.__hash__ or hashing is None:
         return kind.__qualname__
@@ -234,10 +242,16 @@ class Resumed:
             raise CheckpointError(
                 f"--resume {directory}: the checkpoint is of another check ({meta.get('key')})"
             )
-        if meta.get("seed") != hash_seed() or meta.get("probe") != hash(PROBE):
+        if meta.get("seed") != hash_seed():
             raise CheckpointError(
                 f"--resume {directory}: written under PYTHONHASHSEED={meta.get('seed')}; "
                 "resume under the same seed"
+            )
+        if meta.get("probe") != hash(PROBE):
+            raise CheckpointError(
+                f"--resume {directory}: this process hashes differently from the one that "
+                "wrote it (address-space randomisation: resume with the command line, which "
+                "turns it off, or under `setarch -R`)"
             )
         if meta.get("workers") != workers:
             raise CheckpointError(
@@ -255,13 +269,33 @@ class Resumed:
         return str(self.dir / f"worker{index}.{self.generation}")
 
 
+def _personality(persona: int) -> int | None:
+    """Linux's personality(2): sets it, or with 0xFFFFFFFF reads it; None where there is none."""
+    if not sys.platform.startswith("linux"):
+        return None
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        got = int(libc.personality(ctypes.c_ulong(persona)))
+    except (OSError, AttributeError):
+        return None
+    return None if got == -1 else got
+
+
 def fix_hash_seed(wanted: str | None) -> None:
-    """Re-run this process's command under hash seed `wanted` (or a fresh fixed one) unless it
-    already runs under it: checkpoints hold fingerprints, which are hashes."""
+    """Re-run this process's command under hash seed `wanted` (or a fresh fixed one) and, on
+    Linux, without address-space randomisation, unless it already runs so: checkpoints hold
+    fingerprints, which are hashes (module docstring)."""
     current = hash_seed()
-    if current is not None and (wanted is None or wanted == current):
+    seeded = current is not None and (wanted is None or wanted == current)
+    persona = _personality(0xFFFFFFFF)
+    relayout = False  # whether a re-run would place None elsewhere than now, for good
+    if persona is not None and not persona & ADDR_NO_RANDOMIZE:
+        _personality(persona | ADDR_NO_RANDOMIZE)  # takes effect at the next execve
+        after = _personality(0xFFFFFFFF)
+        relayout = after is not None and bool(after & ADDR_NO_RANDOMIZE)
+    if seeded and not relayout:
         return
-    env = dict(os.environ, PYTHONHASHSEED=wanted or str(random.randrange(1, 2**32 - 1)))
+    env = dict(os.environ, PYTHONHASHSEED=wanted or current or str(random.randrange(1, 2**32 - 1)))
     sys.stdout.flush()
     sys.stderr.flush()
     os.execve(sys.executable, [sys.executable, *sys.orig_argv[1:]], env)
