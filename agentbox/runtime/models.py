@@ -239,13 +239,18 @@ class ModelEnvironment(Environment):
             return True
         seen = set()
         world = self.world
-        for _ in range(ORBIT_LIMIT):
-            world = self.model.advance(self.scenario, world)
-            if world in seen:  # a fixed point or a cycle: nothing new comes
-                return True
-            seen.add(world)
-            if any(self.model.messages(self.scenario, world, a) for a in self.agents):
-                return False
+        try:
+            for _ in range(ORBIT_LIMIT):
+                world = self.model.advance(self.scenario, world)
+                if world in seen:  # a fixed point or a cycle: nothing new comes
+                    return True
+                seen.add(world)
+                if any(self.model.messages(self.scenario, world, a) for a in self.agents):
+                    return False
+        except Exception as e:  # the model's own code
+            raise EnvironmentError(
+                f"the environment failed looking ahead for messages: {type(e).__name__}: {e}"
+            ) from None
         return True
 
     def render(self, beliefs: Sequence[Struct] | None = None) -> str:

@@ -328,3 +328,16 @@ def test_a_message_a_model_may_not_send_is_refused_in_one_line(tmp_path: Path) -
     assert done.returncode == 1, done.stdout + done.stderr
     assert "the model failed in messages(" in done.stderr, done.stderr
     assert "Traceback" not in done.stderr
+
+
+def test_a_model_failing_in_messages_ends_the_run_in_one_line(tmp_path: Path) -> None:
+    folder = bell(tmp_path)
+    model = folder / "model.py"
+    text = model.read_text()
+    old = "    def messages(self, scenario, world, agent):\n"
+    assert old in text
+    model.write_text(text.replace(old, old + "        assert world < 3, 'no world 3'\n"))
+    status, out = run(folder, world=False)
+    assert status == 1
+    assert "AssertionError: no world 3" in out, out
+    assert "Traceback" not in out
