@@ -380,7 +380,7 @@ class BeliefBase:
         self, lit: Struct, at_end: bool = False, fresh: bool = False
     ) -> tuple[BeliefBase, Struct | None]:
         """The base with ``lit`` added, and the literal to announce as ``+lit`` (None when it
-        was already believed with all these annotations). ``fresh``: ``lit`` has variables and
+        was already believed with all these annotations). ``fresh``: ``lit``'s arguments have variables and
         they are new ones (a plan body's ``+b``, renamed apart as in Jason), so it is a new
         belief even when one with the same arguments is there."""
         edit = _Edit(self)

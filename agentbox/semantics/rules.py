@@ -656,7 +656,9 @@ def _change_belief(step: Step, i: Intention, im: IM, d: Deed) -> None:
         DeedKind.ADD_BEL_END,
         DeedKind.ADD_BEL_NEW_FOCUS,
     ):
-        bb, added = bb.add(lit, at_end=kind is DeedKind.ADD_BEL_END, fresh=has_variables(lit))
+        bb, added = bb.add(
+            lit, at_end=kind is DeedKind.ADD_BEL_END, fresh=any(has_variables(a) for a in lit.args)
+        )
         step.set_beliefs(bb)
         if added is not None:
             step.added += (added,)

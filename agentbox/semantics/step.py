@@ -294,6 +294,11 @@ class Step:
         c.query.step = c
         return c
 
+    def release(self) -> None:
+        """The step is done with: its cycle with its query (``query.step``) broken, so that
+        both go when the last reference does, with the garbage collector paused or not."""
+        self.query.step = None
+
     # ---- belief base, kept in step with the query ------------------------------------------
 
     def set_beliefs(self, bb: BeliefBase) -> None:

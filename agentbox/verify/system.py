@@ -325,11 +325,8 @@ class AgentSystem:
                 steps = self._reason(state, percepts, messages)
                 results = memo.put(key, [self._result(state, percepts, step) for step in steps])
                 self.cycles += 1
-                for step in steps:
-                    # A step and its query refer to each other (Step.query.step): cyclic
-                    # garbage the searches, which pause the collector, would keep to the end
-                    # (it was most of a search's memory). Broken here, both go at once.
-                    step.query.step = None
+                for step in steps:  # else cyclic garbage, kept to the end by the searches,
+                    step.release()  # which pause the collector (it was most of their memory)
             for result in results:
                 out.append(self._act(outcome, world, result))
         return out

@@ -73,6 +73,11 @@ class TestBeliefsWithVariables:
     def test_a_ground_belief_added_again_is_not_new(self) -> None:
         assert prints("+p(1); +p(1); .count(p(_), N); .print(N)") == ["1"]
 
+    def test_ground_arguments_with_a_variable_annotation_are_the_same_belief(self) -> None:
+        # Jason's BeliefBase.add finds the belief by its arguments alone and imports the
+        # annotations into it: only variables in the arguments make another belief
+        assert prints("+p(1)[a(X)]; +p(1)[b(Y)]; .count(p(_), N); .print(N)") == ["1"]
+
     def test_removal_takes_the_first_that_unifies(self) -> None:
         out = prints("+p(X); +p(1); -p(_); .findall(A, p(A), L); .print(L)")
         assert out == ["[_1]"]  # p(1), added last, is first: it went
