@@ -122,6 +122,7 @@ class Scenario:
     parked: tuple[Parked, ...]
     spots: tuple[Parked, ...]  # where a check may park a car
     budget: int  # how many of the spots a check may fill
+    tell_map: bool  # whether the agent is told the map (an agent with its own map is not)
     physics: tuple[tuple[str, float], ...]
     resolution: tuple[tuple[str, float], ...]
 
@@ -255,6 +256,15 @@ def _scenario(path: Path, data: dict[str, Any]) -> Scenario:
     budget = check.get("parked", 0)
     if not isinstance(budget, int) or budget < 0:
         raise ScenarioError(f"{path}: [check] parked must be a whole number, 0 or more")
+    agent = data.get("agent", {})
+    unknown = set(agent) - {"map"}
+    if unknown:
+        raise ScenarioError(
+            f"{path}: [agent] has no setting {sorted(unknown)[0]} (the settings: map)"
+        )
+    tell_map = agent.get("map", True)
+    if not isinstance(tell_map, bool):
+        raise ScenarioError(f"{path}: [agent] map must be true or false")
     return Scenario(
         name=str(data.get("name", path.stem)),
         description=str(data.get("description", "")),
@@ -270,6 +280,7 @@ def _scenario(path: Path, data: dict[str, Any]) -> Scenario:
         parked=parked,
         spots=placed(check.get("spots", []), "spot"),
         budget=budget,
+        tell_map=tell_map,
         physics=tuple(physics.items()),
         resolution=tuple(resolution.items()),
     )
@@ -588,7 +599,11 @@ class CarModel(WorldModel):
         return load_scenario(path)
 
     def beliefs(self, scenario: Scenario) -> list[Struct]:
-        """The map: ``locationName(Post, [Lat, Lon])`` and ``possible(A, B)`` both ways."""
+        """The map: ``locationName(Post, [Lat, Lon])`` and ``possible(A, B)`` both ways; nothing
+        when the scenario says ``[agent] map = false`` (an agent that brings its own map, as the
+        authors' does: told ours too, it would hold two places for a post)."""
+        if not scenario.tell_map:
+            return []
         out: list[Struct] = [
             Struct("locationName", (atom(n), ListTerm((Number(lat), Number(lon)))))
             for n, lat, lon in scenario.posts

@@ -62,6 +62,22 @@ def test_a_corridor_robot_that_ignores_the_door_bumps_into_it(tmp_path: Path) ->
     assert str(check(copy, "reaches-the-end").result.verdict) == "holds"
 
 
+def test_the_guide_shows_the_example_as_it_is() -> None:
+    """docs/models.md quotes the corridor's agent plan for plan and its scenario's settings;
+    what it quotes is what the folder holds, and its check gives the states the guide says."""
+    guide = (ROOT / "docs" / "models.md").read_text(encoding="utf-8")
+    agent = (CORRIDOR / "agent.asl").read_text(encoding="utf-8").splitlines()
+    quoted = [line.strip() for line in guide.splitlines() if line.strip().startswith("+!reach")]
+    quoted += [line.strip() for line in guide.splitlines() if line.strip().startswith("-!reach")]
+    plans = [line for line in agent if line.startswith(("+!", "-!"))]
+    assert sorted(quoted) == sorted(plans) and len(plans) == 4
+    scenario = (CORRIDOR / "scenarios" / "door.toml").read_text(encoding="utf-8")
+    for setting in ("length = 5", "door = 2", "shut = [1]", "closes = 2"):
+        assert setting in guide and setting in scenario
+    states = [check(CORRIDOR, p).result.states for p in ("reaches-the-end", "never-bumps")]
+    assert f"({min(states)} to {max(states)} states)" in guide
+
+
 def test_property_atoms_with_arguments_read_numbers() -> None:
     assert str(check(CORRIDOR, "eventually(at(3))").result.verdict) == "holds"
     assert str(check(CORRIDOR, "never(at(3))").result.verdict) == "violated"

@@ -5,6 +5,8 @@ the agent is refuted by one of them, its counterexample replaying on the runtime
 from __future__ import annotations
 
 import shutil
+import subprocess
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -40,6 +42,27 @@ def test_every_property_holds_on_paper(name: str) -> None:
     v = check_property(model, model.scenario("paper"), PROPS[name])
     assert v.result.holds, f"{name}: {v.result}"
     assert v.result.states == STATES[name]
+
+
+def test_a_copy_elsewhere_under_another_name_still_checks(tmp_path: Path) -> None:
+    """The folder is self-contained: copied away from the project and renamed, in a process of
+    its own (so the copy's actions.py gives navigation.range), its only .props file is found
+    and the check explores the same states."""
+    copy = tmp_path / "elsewhere" / "mycar"
+    shutil.copytree(CAR, copy, ignore=shutil.ignore_patterns("__pycache__"))
+    command = [str(Path(sys.executable).parent / "agentbox"), "check", str(copy)]
+    command += ["--scenario", "paper", "--property", "no-collision", "--property", "arrives"]
+    done = subprocess.run(
+        command,
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        timeout=300,
+    )
+    assert done.returncode == 0, done.stdout + done.stderr
+    rows = {line.split()[0]: line.split() for line in done.stdout.splitlines() if line}
+    for name in ("no-collision", "arrives"):
+        assert rows[name][1] == "holds" and rows[name][2] == f"{STATES[name]:,}"
 
 
 @dataclass(frozen=True)

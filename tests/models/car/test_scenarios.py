@@ -32,7 +32,7 @@ class Drive:
     actions: list[tuple[int, str]] = field(default_factory=list)
 
     def waypoints(self) -> list[str]:
-        out = []
+        out: list[str] = []
         for _, trigger, _, _ in self.chosen:
             if trigger.startswith("+!waypoint(") and (not out or out[-1] != trigger):
                 out.append(trigger)
@@ -103,7 +103,7 @@ def test_lane_keep_brings_the_car_to_the_centre_of_its_lane(runs: dict[str, Driv
 
     def off_centre(w: Any) -> float:  # metres right of the eastbound lane's centre
         axis = y4 + (y2 - y4) * (w.x - x4) / (x2 - x4)
-        return axis - w.y - s.width / 4
+        return float(axis - w.y - s.width / 4)
 
     assert abs(off_centre(start)) > 0.5 and abs(off_centre(middle)) < 0.25
 

@@ -10,6 +10,7 @@ from typing import Any
 
 import pytest
 
+from agentbox.lang.ast import Struct
 from agentbox.lang.parser import parse_term
 from agentbox.lang.printer import format_term
 from agentbox.models import Action, ScenarioError
@@ -32,7 +33,9 @@ def texts(car: Any, s: Any, w: Any) -> dict[str, str]:
 
 
 def do(car: Any, s: Any, w: Any, text: str) -> Any:
-    return car.world.execute(s, w, "car", Action.of(parse_term(text)))
+    term = parse_term(text)
+    assert isinstance(term, Struct)
+    return car.world.execute(s, w, "car", Action.of(term))
 
 
 def rounds(car: Any, s: Any, w: Any, n: int) -> Any:
@@ -51,6 +54,18 @@ def test_the_map_is_the_authors_posts_in_metres(car: Any) -> None:
     beliefs = [format_term(b) for b in car.world.beliefs(s)]
     assert "locationName(post1,[47.6414823712,-122.140364991])" in beliefs
     assert "possible(post1,post2)" in beliefs and "possible(post2,post1)" in beliefs
+
+
+def test_an_agent_with_its_own_map_is_told_only_its_goal(car: Any, tmp_path: Path) -> None:
+    """``[agent] map = false``: no map beliefs (an agent such as the authors' brings its own),
+    the same goal and the same world."""
+    text = (CAR / "scenarios" / "mission.toml").read_text(encoding="utf-8")
+    path = tmp_path / "mission.toml"
+    path.write_text(text + "\n[agent]\nmap = false\n", encoding="utf-8")
+    ours, theirs = scenario(car, "mission"), car.world.load_scenario(path)
+    assert car.world.beliefs(ours) and car.world.beliefs(theirs) == []
+    assert car.world.goals(theirs) == car.world.goals(ours)
+    assert car.world.initial(theirs) == car.world.initial(ours)
 
 
 def test_the_car_starts_in_the_right_hand_lane_at_rest(car: Any) -> None:
@@ -169,6 +184,14 @@ def test_a_check_may_park_a_car_at_a_spot_once_when_it_comes_into_view(car: Any)
         (
             '[mission]\nstart = "post1"\ndestination = "post2"\n[world]\nparked = [{ at = 5.0 }]',
             "a setting has the wrong type or shape",
+        ),
+        (
+            '[mission]\nstart = "post1"\ndestination = "post2"\n[agent]\nroads = false',
+            "[agent] has no setting roads",
+        ),
+        (
+            '[mission]\nstart = "post1"\ndestination = "post2"\n[agent]\nmap = "no"',
+            "[agent] map must be true or false",
         ),
         ("[mission", "scenarios/bad.toml"),
     ],
