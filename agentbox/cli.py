@@ -47,6 +47,8 @@ class Place(click.Path):
 
     def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> Any:
         if isinstance(value, str):
+            if self.exists and not os.path.exists(value):
+                raise BadInput(f"{value}: no such {'file' if self.file_okay else 'folder'}")
             if not self.file_okay and os.path.isfile(value):
                 raise BadInput(f"{value}: a file, not {self.what}")
             if not self.dir_okay and os.path.isdir(value):
@@ -74,7 +76,7 @@ def cli() -> None:
 
 
 @cli.command()
-@click.argument("file", type=Place("an AgentSpeak file", dir_okay=False))
+@click.argument("file", type=Place("an AgentSpeak file", dir_okay=False, exists=True))
 @click.option("--json", "as_json", is_flag=True, help="Print the AST as JSON.")
 @include_path_option("Another directory to search for included files.")
 @click.option("--quiet", "-q", is_flag=True, help="Print nothing: only check that FILE parses.")

@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from agentbox.errors import BadInput
+from agentbox.lang.files import read_text
 from agentbox.runtime.commands import chosen_selection
 from agentbox.runtime.models import Model, ModelError, load_model
 from agentbox.runtime.trace import write_trace
@@ -508,13 +509,20 @@ def _per_property(file: str, name: str) -> Path:
 
 
 def read_trace(path: str) -> dict[str, Any]:
-    """A trace written by ``run --trace`` or ``check --trace``."""
+    """A trace written by ``run --trace`` or ``check --trace`` (read with the size bound of
+    every input file, so that ``/dev/zero`` is refused rather than read until memory runs out)."""
     try:
-        doc = json.loads(Path(path).read_text(encoding="utf-8"))
+        doc = json.loads(read_text(path))
+    except FileNotFoundError:
+        raise BadInput(f"{path}: no such file") from None
     except OSError as e:
         raise BadInput(f"{path}: cannot read it ({e.strerror})") from None
+    except UnicodeDecodeError as e:
+        raise BadInput(f"{path}: not a text file (byte {e.start} is not UTF-8)") from None
     except json.JSONDecodeError as e:
         raise BadInput(f"{path}:{e.lineno}:{e.colno}: not JSON: {e.msg}") from None
+    except RecursionError:
+        raise BadInput(f"{path}: not an agentbox trace (JSON nested too deeply)") from None
     if not isinstance(doc, dict) or doc.get("format") != "agentbox-trace":
         raise BadInput(f"{path}: not an agentbox trace")
     return doc

@@ -11,10 +11,11 @@ from __future__ import annotations
 
 from typing import Any
 
-from agentbox.lang.ast import Deed, Term, Var
+from agentbox.lang.ast import Deed, For, If, Term, Var, While
 from agentbox.lang.printer import format_term, print_body
 from agentbox.runtime.trace import step_record, trace_document
 from agentbox.semantics.beliefs import SOURCE_PERCEPT
+from agentbox.semantics.control import ForEach, Loop
 from agentbox.semantics.state import AgentState
 from agentbox.semantics.step import Step, Transition
 from agentbox.semantics.terms import Subst, free_vars, resolve
@@ -78,6 +79,7 @@ def explain(
             rec["category"] = _category(system, succ)
             rec["unifier"] = _unifier(succ.step)
             rec["formula_bound"] = _bound_formula(before.agent, succ.step)
+        _bind_stacks(rec, state.agent)
         rec["world"] = model.render(state.world, list(state.agent.beliefs.beliefs()))
         rec["world_summary"] = model.describe(state.world)
         rec["atoms"] = list(step.atoms)
@@ -167,15 +169,49 @@ def _running_subst(before: AgentState, step: Step) -> Subst | None:
     return None
 
 
+def _bound(formula: object, subst: Subst) -> str | None:
+    """``formula`` with ``subst`` applied, as the first line of its text reads (None for a
+    formula with nothing to bind). A loop in progress is shown with the bindings it began
+    with: what one iteration binds is not the next one's."""
+    if type(formula) is Deed:
+        return print_body((Deed(formula.kind, resolve(formula.term, subst), formula.loc),))
+    if isinstance(formula, (Loop, ForEach)):
+        subst = formula.base
+        formula = formula.stmt
+    shown: For | While | If
+    if type(formula) is For or type(formula) is While:
+        shown = type(formula)(resolve(formula.condition, subst), formula.body, formula.loc)
+    elif type(formula) is If:
+        branches = tuple((resolve(c, subst), b) for c, b in formula.branches)
+        shown = If(branches, formula.else_body, formula.loc)
+    else:
+        return None
+    return print_body((shown,)).split("\n")[0]
+
+
 def _bound_formula(before: AgentState, step: Step) -> str | None:
     """The formula the step ran with its intention's bindings applied (``move(right)``)."""
     formula = step.formula
-    if type(formula) is not Deed:
-        return None
+    if type(formula) is Loop or type(formula) is ForEach:
+        return _bound(formula, {})  # a loop in progress carries its bindings
     subst = _running_subst(before, step)
     if subst is None:
         return None
-    return print_body((Deed(formula.kind, resolve(formula.term, subst), formula.loc),))
+    return _bound(formula, subst)
+
+
+def _bind_stacks(rec: dict[str, Any], agent: AgentState) -> None:
+    """Each intended means of the step's mind with its next formula bound (``next_bound``,
+    beside ``next`` as written), so that the viewer shows the intentions as the run has them."""
+    mind = rec.get("mind")
+    if mind is None:
+        return
+    for shown, intention in zip(mind["intentions"], agent.intentions(), strict=True):
+        for frame, im in zip(shown["stack"], reversed(intention.ims), strict=True):
+            if im.body is not None:
+                bound = _bound(im.body.formula, im.subst)
+                if bound is not None and bound != frame["next"]:
+                    frame["next_bound"] = bound
 
 
 def _bare(percept: str) -> str:
@@ -201,6 +237,8 @@ def _quiet(rec: dict[str, Any], previous: dict[str, Any]) -> bool:
         or rec.get("environment") != previous.get("environment")
     )
 
+
+_LINE = 200  # the longest formula shown in a text counterexample
 
 FOLD = 3  # the fewest quiet steps in a row that are folded into one line
 
@@ -273,6 +311,8 @@ def format_steps(doc: dict[str, Any], *, world: bool = True, fold: bool = True) 
             lines.append(plan)
         if rec.get("intention") is not None and rec.get("formula"):
             formula = rec.get("formula_bound") or rec["formula"]
+            if len(formula) > _LINE:  # a loop over a long list, say (the JSON has it whole)
+                formula = formula[: _LINE - 1] + "…"
             lines.append(f"  intention  {rec['intention']}: {formula}")
         for a in rec["actions"]:
             lines.append(f"  action     {a}")

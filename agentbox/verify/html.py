@@ -182,7 +182,7 @@ function detail(dl, term, text) {
 
 function intentionText(it) {
   return "intention " + it.id + (it.atomic ? " (atomic)" : "") + ": " +
-    it.stack.map(im => im.trigger + (im.next ? " → " + im.next : "")).join("  |  ");
+    it.stack.map(im => im.trigger + (im.next ? " → " + (im.next_bound || im.next) : "")).join("  |  ");
 }
 
 function changed(id, yes) { document.getElementById(id).classList.toggle("changed", yes); }

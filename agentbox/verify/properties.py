@@ -230,6 +230,8 @@ def load_properties(path: str | Path) -> list[Property]:
     p = Path(path)
     try:
         text = read_text(p)
+    except FileNotFoundError:
+        raise PropertyFileError(f"{p}: no such file") from None
     except OSError as e:
         raise PropertyFileError(f"{p}: cannot read it ({e.strerror})") from None
     except UnicodeDecodeError as e:

@@ -61,6 +61,15 @@ def test_quiet_is_spelt_the_same_everywhere(command: str) -> None:
             "agentbox: examples/hello.asl: a file, not a folder to search for included files",
         ),
         (["parse", "examples"], "agentbox: examples: a folder, not an AgentSpeak file"),
+        # a missing file reads the same whichever command was given it
+        (["parse", "nosuch.asl"], "agentbox: nosuch.asl: no such file\n"),
+        (["run", "nosuch.asl"], "agentbox: nosuch.asl: no such file\n"),
+        (["lint", "nosuch.asl"], "agentbox: nosuch.asl: no such file\n"),
+        (["replay", "nosuch.json"], "agentbox: nosuch.json: no such file\n"),
+        (
+            ["check", "models/grid", "--all", "--props", "nosuch.props"],
+            "agentbox: nosuch.props: no such file\n",
+        ),
         (
             ["check", "models/grid", "--ltl", "respond(collision, docked)", "-q"],
             "agentbox: --ltl: unknown atom 'respond(collision,docked)': no atom respond (did you "

@@ -61,6 +61,6 @@ def test_syntax_error_is_located_and_exits_2(tmp_path: Path) -> None:
 
 def test_missing_file_and_bad_option_exit_2() -> None:
     r = agentbox("parse", "no/such/file.asl")
-    assert r.returncode == 2 and "cannot read the file" in r.stderr and "Traceback" not in r.stderr
+    assert (r.returncode, r.stderr) == (2, "agentbox: no/such/file.asl: no such file\n")
     r = agentbox("parse", "--bogus", "x.asl")
     assert r.returncode == 2 and "No such option" in r.stderr

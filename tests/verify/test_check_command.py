@@ -3,12 +3,16 @@ statuses, files, and bad input in one line."""
 
 from __future__ import annotations
 
+import io
 import json
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+
+from agentbox.verify.checking import check_property
+from agentbox.verify.commands import check_command
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -176,8 +180,12 @@ def test_a_tampered_trace_does_not_replay(tmp_path: Path) -> None:
             ["check", "models/grid", "--all", "--trace", "/nonexistent/dir/x.json"],
             "the folder does not exist",
         ),
-        (["check", "models/grid", "--all", "--props", "nosuch.props"], "cannot read it"),
-        (["replay", "nosuch.json"], "cannot read it"),
+        (
+            ["check", "models/grid", "--all", "--props", "nosuch.props"],
+            "nosuch.props: no such file",
+        ),
+        (["check", "models/grid", "--all", "--props", "/root"], "/root: a folder, not a file"),
+        (["replay", "nosuch.json"], "agentbox: nosuch.json: no such file"),
         (["replay", "README.md"], "not JSON"),
         (["check", "models/grid", "--intentions", "sometimes"], "Invalid value for '--intentions'"),
         (["run", "--bogus", "x.asl"], "No such option '--bogus'"),
@@ -194,3 +202,36 @@ def test_bad_input_is_one_line_with_exit_2(args: list[str], message: str) -> Non
         assert len(rest) == 2 and rest[1].strip() == "^"  # the formula, a caret under the column
     else:
         assert rest == []
+
+
+def test_check_all_prints_each_verdict_before_the_next_search(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """--all streams: when a property's search begins, every earlier property's row is
+    already written and flushed; the tally comes at the end."""
+
+    class Out(io.StringIO):
+        flushed = ""
+
+        def flush(self) -> None:
+            self.flushed = self.getvalue()
+
+    out = Out()
+    seen: list[tuple[str, str]] = []
+
+    def recording(model: object, scenario: object, prop: object, **kw: object) -> object:
+        seen.append((prop.name, out.flushed))  # type: ignore[attr-defined]
+        return check_property(model, scenario, prop, **kw)  # type: ignore[arg-type]
+
+    monkeypatch.setattr("agentbox.verify.commands.check_property", recording)
+    code = check_command(
+        "models/grid", scenario="paper", every=True, progress=False, out=out, err=io.StringIO()
+    )
+    assert code == 0 and len(seen) == 7
+    for k, (_name, written) in enumerate(seen):
+        rows = [
+            n for n, _ in seen if any(line.startswith(n + " ") for line in written.splitlines())
+        ]
+        assert rows == [n for n, _ in seen[:k]]
+        assert "properties:" not in written
+    assert out.getvalue().splitlines()[-1] == "7 properties: 7 hold"

@@ -36,6 +36,9 @@ def test_formulas_show_the_intentions_bindings() -> None:
     assert "intention  0: !waypoint(b)" in text  # the for loop's binding
     assert "intention  0: move(right)" in text
     assert "Direction)" not in text and "Destination)" not in text
+    # a loop shows the list it runs over: the route A* planned, through the unseen obstacle c
+    route = "[op(initial,a),op(right,b),op(right,c),op(right,d)]"
+    assert f"intention  0: for (.member(op(Action,Next),{route})) {{" in text
 
 
 def test_plans_show_the_unifier_that_chose_them() -> None:
@@ -58,6 +61,13 @@ def test_json_keeps_the_bindings_and_the_unifier() -> None:
     assert last["formula"] == "move(Direction)"  # as written
     assert last["formula_bound"] == "move(right)"
     assert last["unifier"] == {"Next": "b", "Current": "a", "Direction": "right"}
+    # the intentions of the mind after the step, with each means' bindings beside the text
+    stack = last["mind"]["intentions"][0]["stack"]
+    assert [(f["next"], f.get("next_bound")) for f in stack] == [
+        ("move(Direction)", "move(right)"),
+        ("!waypoint(Next)", "!waypoint(b)"),
+        ("!navigate(Destination)", "!navigate(d)"),
+    ]
 
 
 def _step(index: int, **changes: Any) -> dict[str, Any]:

@@ -96,6 +96,10 @@ def test_stepping_to_the_end_shows_the_collision(browser: Browser, viewer: Path)
     assert "Pb" in browser.text(browser.find("#world"))  # the pedestrian the robot ran into
     intentions = browser.text(browser.find("#intentions"))
     assert "+!waypoint(b)" in intentions
+    # the intended means with their bindings, as the run has them
+    assert "+!waypoint(b)[source(self)] → move(right)" in intentions
+    assert "→ !waypoint(b)" in intentions and "→ !navigate(d)" in intentions
+    assert "Direction)" not in intentions and "Next)" not in intentions
 
 
 def test_the_arrow_keys_and_slider_move_between_steps(browser: Browser, viewer: Path) -> None:
