@@ -37,6 +37,7 @@ __all__ = [
     "ATOMS",
     "Atom",
     "Predicate",
+    "argument",
     "arity_error",
     "atoms_markdown",
     "did_you_mean",
@@ -353,6 +354,20 @@ def evaluator(
     elif entry.kind == TERM:
         value = _term(atom, args[0])
     return entry.test(value, category)
+
+
+def argument(atom: str) -> Term | Trigger | None:
+    """The term or trigger an atom of the agent's mind tests (``believes(p)``: ``p``), or
+    None for the other atoms; raises :class:`UnknownAtom` as :func:`evaluator` does."""
+    name, args = split_atom(atom)
+    entry = ATOMS.get(name)
+    if entry is None or len(args) != entry.arity:
+        return None
+    if entry.kind == TRIGGER:
+        return _trigger(atom, args[0])
+    if entry.kind == TERM:
+        return _term(atom, args[0])
+    return None
 
 
 def _term(atom: str, text: str) -> Term:

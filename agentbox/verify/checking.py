@@ -6,9 +6,11 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from typing import Any
 
+from agentbox.lang.ast import Struct
 from agentbox.runtime.models import Model
 from agentbox.semantics.selection import Selection
-from agentbox.verify.atoms import features
+from agentbox.verify.atoms import argument, did_you_mean, features
+from agentbox.verify.mentions import literal_of, mentioned, signature
 from agentbox.verify.properties import Property
 from agentbox.verify.system import AgentSystem, State
 from agentbox.verify.vacuity import AtomWatch, vacuity
@@ -322,3 +324,48 @@ def unknown_atoms(
             except UnknownAtom as e:
                 return prop, e
     return None
+
+
+WORLD_ROUNDS = 3  # rounds of the model's outcomes whose percepts and messages are read
+
+
+def unfamiliar_atoms(
+    model: Model,
+    scenario: Any,
+    props: list[Property],
+    *,
+    selection: Selection | None = None,
+) -> list[str]:
+    """Warnings for the atoms that test a belief, goal or event named nowhere in the agent's
+    program, its model's declared percepts, or the percepts and messages of the model's first
+    rounds (``believes(colision)``): most likely a misspelling, which would make the property
+    hold for no reason. (The first properties' atoms must have passed :func:`unknown_atoms`.)"""
+    system = build_system(model, scenario, selection=selection)
+    agent = system.start.agent
+    world: list[Any] = []
+    frontier = [system.start.world]
+    for _ in range(WORLD_ROUNDS):
+        for w in frontier:
+            world.extend(system.model.percepts(w, agent.name))
+            world.extend(m.content for m in system.model.messages(w, agent.name))
+        frontier = [w for f in frontier for _, w in system.model.outcomes(f)][:64]
+    declared = getattr(model.world, "percept_signatures", ())
+    known = mentioned(agent, [t for t in world if isinstance(t, Struct)], declared)
+    functors = sorted({f for f, _ in known})
+    world_atoms = {p.split("(")[0] for p in system.model.propositions()}
+    out: list[str] = []
+    for prop in props:
+        for atom in sorted(formula_atoms(parse(prop.expanded()))):
+            literal = literal_of(argument(atom))
+            if literal is None or signature(literal) in known:
+                continue
+            sig = f"{literal.functor}/{len(literal.args)}"
+            if literal.functor in world_atoms:
+                hint = f" ({literal.functor} is an atom of the world: test it without {atom.split('(')[0]})"
+            else:
+                hint = did_you_mean(literal.functor, functors)
+            out.append(
+                f"warning: {prop.name}: {atom}: nothing in the agent's program or its world "
+                f"names {sig}{hint}, so the atom may never be true"
+            )
+    return out

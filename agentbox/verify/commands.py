@@ -13,7 +13,13 @@ from agentbox.lang.files import read_text
 from agentbox.runtime.commands import chosen_selection
 from agentbox.runtime.models import Model, ModelError, load_model
 from agentbox.runtime.trace import write_trace
-from agentbox.verify.checking import Verification, check_property, prepare, unknown_atoms
+from agentbox.verify.checking import (
+    Verification,
+    check_property,
+    prepare,
+    unfamiliar_atoms,
+    unknown_atoms,
+)
 from agentbox.verify.explain import explain, format_steps
 from agentbox.verify.html import write_viewer
 from agentbox.verify.properties import Property, PropertyFileError, expand, load_properties
@@ -172,6 +178,9 @@ def check_command(
     bad = unknown_atoms(model, chosen_scenario, props, selection=sel)
     if bad is not None:  # before any search: a misspelt name would make a property vacuous
         raise BadInput(f"{_where(bad[0])}: {bad[1]}")
+    for message in unfamiliar_atoms(model, chosen_scenario, props, selection=sel):
+        err.write(message + "\n")
+    err.flush()
     interrupted = False
     try:
         for prop in props:

@@ -82,6 +82,58 @@ def test_the_names_are_checked_before_any_property_is_searched(tmp_path: Path) -
     assert out.getvalue() == ""  # no row: nothing was searched
 
 
+def warnings_of(ltl: str, model: str = "models/grid") -> list[str]:
+    err = io.StringIO()
+    check_command(model, scenario="paper", ltl=ltl, progress=False, out=io.StringIO(), err=err)
+    return [line for line in err.getvalue().splitlines() if line.startswith("warning:")]
+
+
+@pytest.mark.parametrize(
+    ("ltl", "says"),
+    [
+        ("never(believes(pedestrain(_)))", "names pedestrain/1 (did you mean pedestrian?)"),
+        ("never(event(+!navigat(_)))", "names navigat/1 (did you mean navigate?)"),
+        ("never(did(mve(_)))", "names mve/1 (did you mean move?)"),
+        ("never(believes(collision))", "(collision is an atom of the world: test it without"),
+    ],
+)
+def test_a_belief_goal_or_action_named_nowhere_is_warned_of_before_the_search(
+    ltl: str, says: str
+) -> None:
+    (warning,) = warnings_of(ltl)
+    assert warning.startswith(f"warning: ltl: {ltl[6:-1]}: nothing in the agent's program")
+    assert says in warning
+
+
+@pytest.mark.parametrize(
+    "ltl",
+    [
+        "never(believes(pedestrian(up)))",  # a percept, mentioned in plans
+        "never(believes(obstacle(_)))",  # a percept the model declares
+        "always(desires(navigate(_)) -> true)",
+        "never(did(move(_)))",
+        "never(event(+!_))",  # a variable names nothing in particular
+    ],
+)
+def test_names_the_program_or_the_world_gives_are_not_warned_of(ltl: str) -> None:
+    assert warnings_of(ltl) == []
+
+
+@pytest.mark.parametrize("model", ["models/grid", "models/car", "models/mail"])
+def test_the_shipped_property_libraries_name_only_what_exists(model: str) -> None:
+    err = io.StringIO()
+    check_command(
+        model,
+        scenario="paper",
+        every=True,
+        progress=False,
+        out=io.StringIO(),
+        err=err,
+        max_states=1,
+    )
+    assert "nothing in the agent's program" not in err.getvalue()
+
+
 def test_an_antecedent_never_true_makes_the_property_hold_vacuously() -> None:
     """The grid's 792 states (the search without the stutter reduction, the default)."""
     code, text = run(ltl="responds(collision, at_destination)")
