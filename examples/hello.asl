@@ -1,6 +1,6 @@
 // A first agent: it greets, counts to three and says goodbye.
 
-greeting("Hello, world!").   // a fact of this file: the !start gap lint reports (AB204) cannot occur
+greeting("Hello, world!").
 
 !start.
 

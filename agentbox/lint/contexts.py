@@ -2,7 +2,8 @@
 
 Encoding (see docs/lint.md): every term is a value of one sort ``Val`` — a number (a Real) or a
 symbol (one per distinct ground term); each predicate ``p/n`` is an uninterpreted relation (the
-belief base, free, since beliefs change), or'ed with its rules unfolded ``RULE_DEPTH`` deep; a
+belief base, free, since beliefs change, but holding the initial beliefs nothing removes),
+or'ed with its rules unfolded ``RULE_DEPTH`` deep; a
 plan applies to an event ``E1..En`` when its trigger unifies and its context holds, the
 context's own variables existentially quantified, ``not`` quantifying the variables first met
 inside it (negation as failure). Comparisons follow the standard order of terms: numbers by
@@ -85,6 +86,7 @@ class Encoder:
         self.rules: dict[Key, list] = defaultdict(list)
         for r in ix.rules:
             self.rules[key_of(r.head)].append(r)
+        self.persistent = ix.persistent_facts()
         self.symbols: dict[Term, int] = {}
         self.relations: dict[Key, z3.FuncDeclRef] = {}
         self.counter = 0
@@ -284,6 +286,11 @@ class Encoder:
                 rel = z3.Function(name, *([VAL] * key[1]), z3.BoolSort())
                 self.relations[key] = rel
             options.append(rel(*vals))
+            # the initial beliefs nothing removes are in the belief base in every state
+            for fact in self.persistent.get(key, ()):
+                fvals = [self.value(a, {}) for a in fact.args]
+                if all(fv is not None for fv in fvals):
+                    options.append(z3.And(*[fv == v for fv, v in zip(fvals, vals, strict=True)]))
         for r in self.rules.get(key, ()):
             if depth >= RULE_DEPTH:
                 options.append(self.fresh())
@@ -420,11 +427,12 @@ def _witness(m: z3.ModelRef, lit: Struct, event: list[z3.ExprRef], enc: Encoder)
 
 def _adoptions(
     enc: Encoder, ix: Index, ns: str, functor: str, arity: int, event: list[z3.ExprRef]
-) -> z3.BoolRef:
+) -> z3.BoolRef | None:
     """The events the program can post for ``+!functor/arity``: one of its ``!g(...)`` (and
-    initial goals), each argument equal to what the site writes (a variable: anything). Any
-    event when the goal is never adopted here, adopted through a variable (``!G``), or asked
-    for by another agent (``achieve``)."""
+    initial goals), each argument equal to what the site writes (a bound variable: anything).
+    Any event when the goal is never adopted here, adopted through a variable (``!G``), or
+    asked for by another agent (``achieve``). None (unknown) when a site may leave a variable
+    unbound: that event unifies with whatever a plan's trigger writes, which no value encodes."""
     key = (functor, arity, False)
     if ix.any_goal_adopted or key in ix.source.achieved:
         return z3.BoolVal(True)
@@ -433,6 +441,8 @@ def _adoptions(
         gns = "" if goal.ns is None else format_term(goal.ns)
         if goal.functor != functor or len(goal.args) != arity or gns != ns:
             continue
+        if any(open_goal is goal for open_goal in ix.open_goals):
+            return None
         env: dict[str, z3.ExprRef] = {}
         mark = len(enc.created)
         conj = []
@@ -503,6 +513,8 @@ def context_findings(ix: Index) -> Iterator[Finding]:
                     f"plan for {print_trigger(a.plan.trigger)} can never apply: its context never holds",
                     "the context contradicts itself (or its rules)",
                 )
+        if ix.own_selection or any(q is p for p in plans for q in ix.rewritten):
+            continue  # which plan is chosen is not Jason's: only dead plans are certain
         for i, a in enumerate(apps):
             if i in dead:
                 continue
@@ -569,9 +581,10 @@ def context_findings(ix: Index) -> Iterator[Finding]:
             and all(a.exact for a in apps)
         ):
             inputs = _adoptions(enc, ix, ns, functor, arity, event)
-            r, m = _check(inputs, z3.Not(z3.Or(*[a.formula for a in apps])))
-            if r == z3.sat and m is not None:
-                m = _nicer(m, event, enc, inputs, z3.Not(z3.Or(*[a.formula for a in apps])))
+            falls = z3.Not(z3.Or(*[a.formula for a in apps]))
+            r, m = _check(inputs, falls) if inputs is not None else (z3.unknown, None)
+            if r == z3.sat and m is not None and inputs is not None:
+                m = _nicer(m, event, enc, inputs, falls)
                 first = plans[0]
                 lit = first.trigger.literal
                 assert isinstance(lit, Struct)

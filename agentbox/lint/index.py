@@ -17,6 +17,7 @@ from agentbox.lang.ast import (
     CodeTerm,
     Deed,
     DeedKind,
+    Directive,
     For,
     Fork,
     Goal,
@@ -49,6 +50,7 @@ __all__ = [
     "key_of",
     "loc_of",
     "subgoals",
+    "var_names",
     "walk_body",
 ]
 
@@ -81,6 +83,8 @@ class Source:
     percepts_complete: bool = False
     told: set[Key] = field(default_factory=set)  # beliefs other agents tell it
     achieved: set[Key] = field(default_factory=set)  # goals other agents ask it to achieve
+    # initial goals given from outside (a ``.mas2j`` option), with where they are given
+    extra_goals: list[tuple[Struct, Loc]] = field(default_factory=list)
 
 
 def key_of(t: Struct) -> Key:
@@ -147,6 +151,37 @@ def atoms_in(t: Term) -> Iterator[Struct]:
             yield from atoms_in(code.literal)
 
 
+def var_names(t: Term) -> set[str]:
+    """The names of every variable in a term, anonymous ones (``_``, ``_X``) included: what a
+    deed may bind, or needs bound."""
+    out: set[str] = set()
+    stack: list[Term] = [t]
+    while stack:
+        x = stack.pop()
+        if x.ground:
+            continue
+        if isinstance(x, Var | Struct) and x.ns is not None:
+            stack.append(x.ns)
+        if isinstance(x, Var):
+            out.add(x.name)
+            stack.extend(x.annots)
+        elif isinstance(x, Struct):
+            stack.extend((*x.args, *x.annots))
+        elif isinstance(x, ListTerm):
+            stack.extend(x.items)
+            if x.tail is not None:
+                stack.append(x.tail)
+        elif isinstance(x, RelExpr | BinOp | And | Or):
+            stack.extend((x.left, x.right))
+        elif isinstance(x, Not | UnaryMinus):
+            stack.append(x.operand)
+        elif isinstance(x, CodeTerm):
+            code = x.code
+            if isinstance(code, Trigger):
+                stack.append(code.literal)
+    return out
+
+
 def subgoals(plan: Plan) -> list[tuple[Struct, Deed]]:
     """The achievement goals a plan's body adopts (``!g`` and ``!!g``), in order."""
     out = []
@@ -167,7 +202,7 @@ class Index:
         self.plans: list[Plan] = []
         self.rules: list[Rule] = []
         self.facts: list[Struct] = list(source.extra_beliefs)
-        self.initial_goals: list[tuple[Struct, Loc]] = []
+        self.initial_goals: list[tuple[Struct, Loc]] = list(source.extra_goals)
         for item in program.components():
             if isinstance(item, Plan):
                 self.plans.append(item)
@@ -188,6 +223,10 @@ class Index:
         self.removed: dict[Key, list[Loc]] = defaultdict(list)
         self.tested: list[tuple[Struct, Loc]] = []
         self.adopted: list[tuple[Struct, Loc]] = list(self.initial_goals)
+        # the adopted goals with a variable that may be unbound where adopted (``!g(X)`` with X
+        # first met there, an initial goal ``!g(X).``): such an event unifies with any argument
+        # a plan's trigger writes, which the context encoding has no value for
+        self.open_goals: list[Struct] = [g for g, _ in self.initial_goals if not g.ground]
         self.calls: list[tuple[Struct, Loc]] = []  # internal actions in bodies
         self.belief_triggers: dict[Key, list[Plan]] = defaultdict(list)
         self.goal_handlers: set[tuple[str, int]] = set()
@@ -197,12 +236,19 @@ class Index:
         # plans added while running (.include, .add_plan, +{plan}): goals may be handled by them
         self.dynamic_plans = False
         self.any_goal_adopted = False  # a body adopts !G, G a variable
+        self.replaced: set[Key] = set()  # -+b: the old b is removed
+        self.removes_unknown = False  # -B, -+B or .abolish(B), B a variable: any belief
         for p in self.plans:
             self._plan(p)
         for r in self.rules:
             for lit in context_literals(r.body):
                 self.tested.append((lit, loc_of(lit, loc_of(r, top))))
         self.categories = self._categories()
+        # plans a pattern directive rewrites when loaded (``{ begin ebdg(g) } ... { end }``:
+        # Jason's declarative goals retry the next plan), and whether the agent chooses its
+        # options itself (a ``select__option/4`` rule): which plan is chosen is then unknown
+        self.rewritten: list[Plan] = list(_rewritten(program.items, False))
+        self.own_selection = ("select__option", 4, False) in self.derived
 
     def _plan(self, p: Plan) -> None:
         top = loc_of(p, self.top)
@@ -218,15 +264,24 @@ class Index:
                 target.add((lit.functor, len(lit.args)))
             elif t.op is TriggerOp.ADD:
                 self.any_goal_handler = True
+        bound = var_names(lit) if isinstance(lit, Struct | Var) else set()
         for cond in (p.context, p.goal_condition):
             for c in context_literals(cond):
                 self.tested.append((c, loc_of(c, top)))
+            if cond is not None:
+                bound |= var_names(cond)
         for deed, cond in walk_body(p.body):
             if cond is not None:
                 for c in context_literals(cond):
                     self.tested.append((c, loc_of(c, top)))
+                bound |= var_names(cond)
                 continue
             assert deed is not None
+            if deed.kind in _ACHIEVE and isinstance(deed.term, Struct):
+                names = var_names(deed.term)
+                if any(n.startswith("_") or n not in bound for n in names):
+                    self.open_goals.append(deed.term)
+            bound |= var_names(deed.term)
             term = deed.term
             where = loc_of(deed, top)
             if isinstance(term, CodeTerm) and deed.kind in _ADDS:
@@ -234,7 +289,11 @@ class Index:
             if isinstance(term, Var) and deed.kind in _ACHIEVE:
                 self.any_goal_adopted = True
             if not isinstance(term, Struct):
+                if deed.kind in _DELS or deed.kind is DeedKind.DEL_ADD_BEL:
+                    self.removes_unknown = True
                 continue
+            if deed.kind is DeedKind.DEL_ADD_BEL:
+                self.replaced.add(key_of(term))
             if deed.kind in _ADDS and isinstance(term, Struct):
                 self.added[key_of(term)].append(where)
             elif deed.kind in _DELS:
@@ -251,6 +310,8 @@ class Index:
                     a = term.args[0]
                     if isinstance(a, Struct):
                         self.removed[key_of(a)].append(where)
+                    else:
+                        self.removes_unknown = True
 
     def _categories(self) -> list[str]:
         """The behaviour category order: a ``behaviour_priority([...])`` belief, else the
@@ -310,6 +371,20 @@ class Index:
             out |= self.source.percepts
         return out
 
+    def persistent_facts(self) -> dict[Key, list[Struct]]:
+        """The initial ground beliefs nothing can remove, by predicate: the program never
+        removes (``-b``, ``-+b``, ``.abolish``) any belief of their name and removes none
+        through a variable. Percepts and other agents' untells remove only the beliefs of their
+        own source, so these hold in every state of the agent."""
+        out: dict[Key, list[Struct]] = defaultdict(list)
+        if self.removes_unknown:
+            return out
+        for b in self.facts:
+            k = key_of(b)
+            if b.ground and b.ns is None and k not in self.removed and k not in self.replaced:
+                out[k].append(b)
+        return out
+
     def handles(self, goal: Struct) -> bool:
         """Whether some plan may handle ``goal``: one of the program's, or one added while
         running (assumed when the program adds plans), or one in a namespace a variable names."""
@@ -318,6 +393,18 @@ class Index:
         if goal.ns is not None and not goal.ns.ground:
             return True
         return (goal.functor, len(goal.args)) in self.goal_handlers
+
+
+def _rewritten(items: tuple[object, ...], inside: bool) -> Iterator[Plan]:
+    """The plans inside a block directive other than ``namespace`` (includes looked into)."""
+    for item in items:
+        if isinstance(item, Plan) and inside:
+            yield item
+        elif isinstance(item, Directive):
+            if item.included is not None:
+                yield from _rewritten(item.included.items, inside)
+            elif item.items is not None:
+                yield from _rewritten(item.items, inside or item.name != "namespace")
 
 
 def is_var(t: Term) -> bool:

@@ -1,6 +1,7 @@
 """``agentbox lint``: load the targets, run the checks of the registry, print and exit.
 
-Targets: an ``.asl`` file (one agent), a ``.mas2j`` project (each agent's file, once), or a
+Targets: an ``.asl`` file (one agent), a ``.mas2j`` project (each agent's file with the
+``beliefs``/``goals`` options its lines give, once per distinct options), or a
 model folder (its ``agent.asl``, told the model's scenario beliefs, with the percepts of the
 model's initial worlds declared). Output: one line per finding, ``file:line:col: CODE message``
 and an indented hint, as ruff prints; ``--json`` gives a list of objects.
@@ -12,14 +13,14 @@ from __future__ import annotations
 
 import json
 from collections.abc import Callable, Iterable, Iterator
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TextIO
 
 from agentbox.errors import BadInput
-from agentbox.lang.ast import Struct
+from agentbox.lang.ast import ListTerm, Loc, Program, Struct
 from agentbox.lang.errors import AgentSpeakSyntaxError, display_path
-from agentbox.lang.parser import parse_file
+from agentbox.lang.parser import parse_file, parse_term
 from agentbox.lint.contexts import CONTEXT_CHECKS
 from agentbox.lint.index import Index, Key, Source, key_of
 from agentbox.lint.names import NAME_CHECKS
@@ -129,47 +130,103 @@ def load_sources(
 ) -> tuple[list[Source], list[Finding]]:
     """The agents a target names, and AB001 findings for files that do not parse."""
     path = Path(target)
-    files: list[tuple[str, Path]] = []
-    beliefs: list[Struct] = []
+    files: list[_Agent] = []
     percepts: set[Key] | None = None
     complete = False
+    search = list(include_path or [])
     if path.is_dir():
         agent = path / "agent.asl"
         if not (path / "model.py").is_file() or not agent.is_file():
             raise BadInput(f"{target}: a folder must be a model (model.py and agent.asl)")
-        files.append((path.resolve().name, agent))
         beliefs, percepts, complete = _model_percepts(path)
+        files.append(_Agent(path.resolve().name, agent, tuple(beliefs)))
     elif path.suffix == ".mas2j":
-        if not path.is_file():
-            raise BadInput(f"{target}: no such file")
-        try:
-            mas = parse_mas2j(path)
-        except Mas2jError as e:
-            raise BadInput(str(e)) from None
-        seen: set[Path] = set()
-        for decl in mas.agents:
-            src = mas.source_file(decl)
-            if src not in seen:
-                seen.add(src)
-                files.append((decl.name, src))
+        files, folders = _project_agents(path)
+        search += [str(folder) for folder in folders]
     elif path.is_file():
-        files.append((path.stem, path))
+        files.append(_Agent(path.stem, path))
     else:
         raise BadInput(f"{target}: no such file")
     sources: list[Source] = []
     errors: list[Finding] = []
-    for name, file in files:
-        if not file.is_file():
-            errors.append(Finding("AB001", str(file), 0, 0, "the agent's source file is missing"))
+    parsed: dict[Path, Program] = {}
+    for a in files:
+        if not a.file.is_file():
+            errors.append(Finding("AB001", str(a.file), 0, 0, "the agent's source file is missing"))
             continue
-        try:
-            program = parse_file(file, include_path)
-        except AgentSpeakSyntaxError as e:
-            errors.append(_syntax_finding(e))
-            continue
-        sources.append(Source(name, program, str(file), list(beliefs), percepts, complete))
+        program = parsed.get(a.file)
+        if program is None:
+            try:
+                program = parsed[a.file] = parse_file(a.file, search)
+            except AgentSpeakSyntaxError as e:
+                errors.append(_syntax_finding(e))
+                continue
+        sources.append(
+            Source(
+                a.name,
+                program,
+                str(a.file),
+                list(a.beliefs),
+                percepts,
+                complete,
+                extra_goals=list(a.goals),
+            )
+        )
     _share_tells(sources)
     return sources, errors
+
+
+@dataclass(frozen=True)
+class _Agent:
+    """An agent a target names: its name, file, and the beliefs and initial goals given to it
+    from outside (a model's scenarios, a ``.mas2j`` line's options)."""
+
+    name: str
+    file: Path
+    beliefs: tuple[Struct, ...] = ()
+    goals: tuple[tuple[Struct, Loc], ...] = ()
+
+
+def _project_agents(path: Path) -> tuple[list[_Agent], list[Path]]:
+    """The agents of a ``.mas2j`` project, each file once per distinct ``beliefs``/``goals``
+    options (``worker.asl [beliefs="kind(elf)"] #10`` and ``worker.asl [beliefs=
+    "kind(reindeer)"]`` are two agents to lint, the ten elves one), and the project's
+    ``aslSourcePath`` folders, searched for includes as ``run`` searches them."""
+    if not path.is_file():
+        raise BadInput(f"{path}: no such file")
+    try:
+        mas = parse_mas2j(path)
+    except Mas2jError as e:
+        raise BadInput(str(e)) from None
+    out: list[_Agent] = []
+    seen: set[tuple[Path, str | None, str | None]] = set()
+    for decl in mas.agents:
+        src = mas.source_file(decl)
+        key = (src, decl.option("beliefs"), decl.option("goals"))
+        if key in seen:
+            continue
+        seen.add(key)
+        beliefs = _option_literals(path, decl.name, "beliefs", decl.option("beliefs"))
+        where = Loc(str(path), 0, 0)
+        goals = _option_literals(path, decl.name, "goals", decl.option("goals"))
+        out.append(_Agent(decl.name, src, tuple(beliefs), tuple((g, where) for g in goals)))
+    return out, mas.source_folders()
+
+
+def _option_literals(path: Path, agent: str, option: str, text: str | None) -> list[Struct]:
+    """The literals of a ``.mas2j`` agent's ``beliefs=``/``goals=`` option; one that is not a
+    list of literals is bad input."""
+    if not text:
+        return []
+    bad = f"{path}: agent {agent}: the {option} option {text!r}"
+    try:
+        t = parse_term(f"[{text}]", str(path))
+    except AgentSpeakSyntaxError as e:
+        raise BadInput(f"{bad}: {e.message}") from None
+    items = t.items if isinstance(t, ListTerm) else ()
+    if not all(isinstance(i, Struct) for i in items):
+        raise BadInput(f"{bad} is not a list of literals")
+    return [i for i in items if isinstance(i, Struct)]
 
 
 _TELL = {"tell", "signal"}

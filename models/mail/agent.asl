@@ -94,8 +94,8 @@ movement(turn).
 +!turn(_).
 
 movement(drive).
-// Only forward and backward are ever adopted, and driveRate/2 is a fact of this file, so the
-// drive(0)-without-driveRate gap agentbox lint reports (AB204) cannot occur.
+// Only forward and backward are ever adopted; driveRate/2 is a fact of this file, which
+// nothing removes, so these plans cover every drive the agent asks for.
 +!drive(forward) : driveRate(X, Y) <- !move(X, Y, 5).
 +!drive(backward) : driveRate(X, Y) <- !move(0 - X, 0 - Y, 5).
 

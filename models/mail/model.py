@@ -497,6 +497,8 @@ class MailModel(WorldModel):
     """The mail delivery robot's lab (see the module's docstring)."""
 
     default_scenario = "paper"
+    # what sense() gives: battery/1 instead of resource/1 for the authors' own agent
+    percept_signatures = ("odometry/2", "bumper/1", "resource/1", "battery/1", "docked/1")
 
     def load_scenario(self, path: Path) -> Scenario:
         return load(path)

@@ -195,3 +195,36 @@ def test_witnesses_are_readable() -> None:
     )
     (f,) = lint_sources([Source("t", program, "t.asl")], {"AB204"})
     assert "act(5)" in f.message
+
+
+def test_a_goal_adopted_with_an_unbound_variable_matches_any_plan() -> None:
+    """``!find(F)`` with F first met there unifies with ``+!find(cph1)``: no gap (Jason's
+    airport example); with F bound by the trigger it may be any value, and ``find(2)`` fails."""
+    assert "AB204" not in codes("!m.\n+!m <- !find(F); .print(F).\n+!find(cph1).\n")
+    assert "AB204" not in codes("!find(F).\n+!find(cph1).\n")
+    assert "AB204" not in codes("!m.\n+!m <- !find(_).\n+!find(cph1).\n")
+    assert "AB204" in codes("!m(2).\n+!m(X) <- !find(X).\n+!find(cph1).\n")
+    assert "AB204" in codes("!m.\n+!m <- ?at(F); !find(F).\n+!find(cph1).\n")
+
+
+def test_an_initial_belief_nothing_removes_holds_in_every_state() -> None:
+    """``ok(1)`` is never removed, so ``+!g : ok(_)`` always applies; once anything may remove
+    it (``-ok(1)``, ``-+ok(2)``, ``.abolish``, ``-B``) the goal can fall through."""
+    base = "ok(1).\n!g.\n+!g : ok(_) <- .print(x).\n"
+    assert "AB204" not in codes(base)
+    for removal in ("-ok(1)", "-+ok(2)", ".abolish(ok(_))", "B = ok(1); -B"):
+        assert "AB204" in codes(base + f"+!h <- {removal}.\n"), removal
+    # and a context that needs it absent is dead
+    assert "AB201" in codes("ok(1).\n+!g : not ok(1) <- .print(x).\n+!g.\n")
+    assert "AB201" not in codes("ok(1).\n+!g : not ok(2) <- .print(x).\n+!g.\n")
+
+
+def test_plans_a_directive_rewrites_or_an_own_selection_are_not_called_shadowed() -> None:
+    """Jason's declarative goal ``ebdg`` retries the next plan, and a ``select__option`` rule
+    chooses the plan itself: the second plan is reachable there, not under Jason's default."""
+    plans = "+!g : bel <- act1.\n+!g <- act2.\n"
+    assert "AB202" in codes("bel.\n!g.\n" + plans)
+    assert "AB202" not in codes("bel.\n!g.\n{ begin ebdg(g) }\n" + plans + "{ end }\n")
+    assert "AB202" in codes("bel.\n!g.\n{ begin namespace(n) }\n" + plans + "{ end }\n")
+    own = "select__option(E, I, P, U) :- P = U.\n"
+    assert "AB202" not in codes(own + "bel.\n!g.\n" + plans)

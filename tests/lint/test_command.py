@@ -116,8 +116,8 @@ def test_model_folder_and_mas2j(tmp_path: Path) -> None:
 SHIPPED = {
     "models/grid": set(),
     "models/car": {"AB304"},  # obstacle ranked as map (the box) and as safety (the car)
-    "models/mail": {"AB204", "AB301"},  # no drive(0) is ever adopted; Listing 25 as meant
-    "examples/hello.asl": {"AB204"},  # greeting/1 is a fact of the file
+    "models/mail": {"AB301"},  # Listing 25 as meant
+    "examples/hello.asl": set(),
     "docs/examples/corridor": set(),
 }
 
@@ -129,3 +129,33 @@ def test_each_shipped_agent_has_only_its_justified_warnings(target: str) -> None
     found = json.loads(r.stdout)["findings"]
     warned = {f["code"] for f in found if f["severity"] != "info"}
     assert warned == SHIPPED[target], [f for f in found if f["severity"] != "info"]
+
+
+def test_mas2j_options_are_the_agents_beliefs_and_goals(tmp_path: Path) -> None:
+    """``beliefs=``/``goals=`` as ``run`` reads them: one file linted once per distinct options
+    (Jason's St Claus: workers told their secretary); the ``aslSourcePath`` holds includes."""
+    (tmp_path / "lib").mkdir()
+    (tmp_path / "lib" / "greet.asl").write_text("+!greet : friend(F) <- .print(F).\n")
+    (tmp_path / "w.asl").write_text('{ include("greet.asl") }\n+!start : boss(B) <- !greet.\n')
+    (tmp_path / "p.mas2j").write_text(
+        "MAS p {\n  agents:\n"
+        '    a w.asl [beliefs="boss(x), friend(y)", goals="start"] #3;\n'
+        '    b w.asl [beliefs="friend(y)", goals="start, strat"];\n'
+        '  aslSourcePath: "lib";\n}\n'
+    )
+    r = agentbox("lint", "--json", str(tmp_path / "p.mas2j"))
+    found = json.loads(r.stdout)["findings"]
+    gaps = [f for f in found if f["code"] == "AB204"]
+    assert len(gaps) == 1 and "no boss/1" in gaps[0]["message"], found  # agent b only
+    (typo,) = [f for f in found if f["code"] == "AB102"]
+    assert typo["file"].endswith("p.mas2j") and "strat/0" in typo["message"]
+    assert typo["hint"] == "did you mean !start?"
+    assert not [f for f in found if f["code"] in ("AB001", "AB101")], found
+
+
+def test_a_bad_mas2j_option_is_one_line_exit_2(tmp_path: Path) -> None:
+    (tmp_path / "a.asl").write_text("!g.\n+!g.\n")
+    (tmp_path / "p.mas2j").write_text('MAS p { agents: a [beliefs="b(("]; }\n')
+    r = agentbox("lint", str(tmp_path / "p.mas2j"))
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    assert "agent a: the beliefs option" in r.stderr and len(r.stderr.strip().splitlines()) == 1

@@ -83,3 +83,14 @@ def test_a_fact_and_a_rule_are_unfolded(a: Ctx) -> None:
     text = f"ok(X) :- {a[0]}.\n+!t(X) : ok(X) <- .print(a).\n+!t(_).\n"
     dead = ("AB201", 2) in lint(text)
     assert dead == (not any(a[1](x) for x in DOMAIN))
+
+
+@settings(max_examples=60, deadline=None)
+@given(contexts, st.sets(st.integers(-2, 2)))
+def test_initial_beliefs_that_stay_agree_with_brute_force(a: Ctx, facts: set[int]) -> None:
+    """``f(k)`` for each k of ``facts``, never removed: ``not f(X) & ctx`` can never hold
+    exactly when every value the context admits is one of the facts."""
+    lines = [f"f({k})." for k in sorted(facts)]
+    text = "\n".join([*lines, f"+!t(X) : not f(X) & ({a[0]}) <- .print(a).", "+!t(_)."]) + "\n"
+    dead = ("AB201", len(lines) + 1) in lint(text)
+    assert dead == all(x in facts for x in DOMAIN if a[1](x))
