@@ -28,20 +28,29 @@ def chosen_selection(name: str | None) -> Selection | None:
         raise BadInput(str(e)) from None
 
 
-def check_trace_file(trace_file: str) -> None:
-    """Bad input unless a trace can be written to ``trace_file`` (checked before the run, so
-    that a long run is not lost to a mistyped folder). Nothing is created."""
+def check_trace_file(trace_file: str, option: str = "--trace") -> None:
+    """Bad input unless an output file (``--trace``, ``--profile``) can be written to
+    ``trace_file``: checked before the run, so that a long run is not lost to a mistyped or
+    read-only folder. Nothing is left behind."""
     path = Path(trace_file)
     folder = path.parent
     if path.is_dir():
-        raise BadInput(f"--trace {trace_file}: is a folder, not a file")
+        raise BadInput(f"{option} {trace_file}: is a folder, not a file")
     if not folder.is_dir():
-        raise BadInput(f"--trace {trace_file}: the folder {folder} does not exist")
-    if path.exists():
-        if not os.access(path, os.W_OK):
-            raise BadInput(f"--trace {trace_file}: the file cannot be written")
-    elif not os.access(folder, os.W_OK | os.X_OK):
-        raise BadInput(f"--trace {trace_file}: cannot write in the folder {folder}")
+        raise BadInput(f"{option} {trace_file}: the folder {folder} does not exist")
+    existed = path.exists()
+    if existed and not os.access(path, os.W_OK):
+        raise BadInput(f"{option} {trace_file}: the file cannot be written")
+    if not existed and not os.access(folder, os.W_OK | os.X_OK):
+        raise BadInput(f"{option} {trace_file}: cannot write in the folder {folder}")
+    # tried as well: permissions say yes to root, yet /proc or a read-only mount refuse
+    try:
+        with open(path, "a", encoding="utf-8"):
+            pass
+    except OSError as e:
+        raise BadInput(f"{option} {trace_file}: cannot write it ({e.strerror})") from None
+    if not existed:
+        path.unlink()
 
 
 def run_command(
@@ -76,6 +85,8 @@ def run_command(
     sel = chosen_selection(selection)
     if trace_file:
         check_trace_file(trace_file)
+    if profile_file:
+        check_trace_file(profile_file, "--profile")
     profile = Profile(" ".join(targets)) if profile_file else None
     if len(targets) == 1 and (Path(targets[0]) / "model.py").is_file():
         code = run_model(

@@ -111,7 +111,7 @@ def load_project(
         if path.suffix == ".mas2j":
             raise ProjectError("a .mas2j project is run on its own, without other targets")
         if not path.is_file():
-            raise ProjectError(f"{path}: no such file")
+            raise ProjectError(f"{path}: {_not_a_file(path)}")
         agent_name = name or path.stem
         if agent_name in seen:
             raise ProjectError(f"two agents are called {agent_name}: name them with name=file.asl")
@@ -119,6 +119,12 @@ def load_project(
         agents.append(_agent(path, agent_name, selection, include))
     env = _environment(env_spec)
     return Project(agents, env, " ".join(targets), tuple(include))
+
+
+def _not_a_file(path: Path) -> str:
+    """Why ``path`` (not a regular file) cannot be a program: it is missing, or a device or
+    pipe such as ``/dev/zero``."""
+    return "not a regular file" if path.exists() else "no such file"
 
 
 def _environment(spec: str | None, args: tuple[str, ...] = ()) -> Environment:
@@ -132,7 +138,7 @@ def _from_mas2j(
     path: Path, env_spec: str | None, selection: Selection | None, include: list[str]
 ) -> Project:
     if not path.is_file():
-        raise ProjectError(f"{path}: no such file")
+        raise ProjectError(f"{path}: {_not_a_file(path)}")
     try:
         mas = parse_mas2j(path)
     except Mas2jError as e:

@@ -25,6 +25,14 @@ CASES = [
         0,
         "[t] failed arithmetic_error",
     ),
+    # Jason's mod is Java's % on doubles: x % 0 is NaN, no exception (in a body or a context)
+    ("mod-by-zero", "!g.\n+!g <- X = 7 mod 0; .print(X).\n", 0, "[t] NaN"),
+    (
+        "mod-by-zero-in-a-context",
+        "!g.\n+!g : 7 mod 0 > 0 <- .print(no).\n+!g <- .print(other).\n",
+        0,
+        "[t] other",
+    ),
     # Jason's ** is Math.pow on doubles: 10 ** (10 ** 10) is Infinity, at once
     ("huge-power", "!g.\n+!g <- X = 10 ** (10 ** 10); .print(X).\n", 0, "[t] Infinity"),
     ("huge-power-print", "!g.\n+!g <- .print(10 ** 100000).\n", 0, "[t] Infinity"),
@@ -93,8 +101,25 @@ def test_parse_of_an_endless_file_stops_at_the_size_bound(
     assert done.first == "/dev/zero: cannot read the file: it is larger than 64 MB"
 
 
+def test_run_of_a_device_says_it_is_not_a_regular_file(capsys: pytest.CaptureFixture[str]) -> None:
+    done = cli(capsys, "run", "/dev/zero")
+    assert done.code == 2
+    assert done.first == "agentbox: /dev/zero: not a regular file"
+
+
 def test_output_a_terminal_cannot_encode_is_escaped(tmp_path: Path) -> None:
     program = write(tmp_path, "t.asl", '!g.\n+!g <- .print("h\u00e9llo \u2603").\n')
     done = cli_process("run", str(program), cwd=tmp_path, env={"PYTHONIOENCODING": "ascii"})
     assert done.code == 0, done.err
     assert done.out.splitlines() == ["[t] h\\xe9llo \\u2603"]
+
+
+def test_a_check_table_a_terminal_cannot_encode_is_escaped(tmp_path: Path) -> None:
+    grid = str(Path(__file__).resolve().parents[2] / "models" / "grid")
+    done = cli_process(
+        "check", grid, "--scenario", "paper", "-p", "no-collision",
+        cwd=tmp_path, env={"PYTHONIOENCODING": "ascii"},
+    )  # fmt: skip
+    assert done.code == 0, done.err
+    assert done.out.splitlines()[2].startswith("\\u2500\\u2500"), done.out
+    assert "Traceback" not in done.err

@@ -65,3 +65,24 @@ def test_a_bad_trace_is_bad_input(
     done = cli(capsys, "replay", str(path), "-q")
     assert done.code == 2, (done.out, done.err)
     assert done.first.startswith(f"agentbox: {path}: ") and first in done.first, done.first
+
+
+@pytest.mark.parametrize(
+    ("content", "first"),
+    [
+        (None, "cannot read it (it is larger than 64 MB)"),
+        (b"\x80\x81trace", "not a text file (byte 0 is not UTF-8)"),
+        (b"[" * 100_000 + b"]" * 100_000, "not an agentbox trace (JSON nested too deeply)"),
+    ],
+    ids=["dev-zero", "binary", "nested-too-deeply"],
+)
+def test_a_file_that_is_no_trace_at_all_is_bad_input(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path, content: bytes | None, first: str
+) -> None:
+    """``replay /dev/zero`` once read until memory ran out."""
+    path = Path("/dev/zero") if content is None else tmp_path / "bad.json"
+    if content is not None:
+        path.write_bytes(content)
+    done = cli(capsys, "replay", str(path), "-q")
+    assert done.code == 2, (done.out, done.err)
+    assert done.first == f"agentbox: {path}: {first}"

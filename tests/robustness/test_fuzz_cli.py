@@ -6,9 +6,11 @@ neither a traceback nor an "internal error".
 
 Commands run in this process (``agentbox.cli.main``) with bounds (``--max-cycles``,
 ``--max-states``, ``--time-limit``) and a CPU-time watchdog per example, so nothing hangs. The
-seed is fixed (``derandomize``) and the budget small for ``make test``; for a long run:
+seed is fixed (``derandomize``) and the budget small for ``make test`` (40 examples per test,
+20 s of CPU time at most per example); for a long run, more examples and another seed:
 
-    AGENTBOX_FUZZ_EXAMPLES=2000 .venv/bin/pytest tests/robustness/test_fuzz_cli.py -q
+    AGENTBOX_FUZZ_EXAMPLES=2000 AGENTBOX_FUZZ_SEED=16 \
+        .venv/bin/pytest tests/robustness/test_fuzz_cli.py -q --hypothesis-show-statistics
 """
 
 from __future__ import annotations
@@ -20,14 +22,14 @@ import os
 import re
 import signal
 import sys
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager, redirect_stderr, redirect_stdout
 from pathlib import Path
 from types import FrameType
 from typing import Any
 
 import pytest
-from hypothesis import HealthCheck, event, given, settings
+from hypothesis import HealthCheck, event, given, seed, settings
 from hypothesis import strategies as st
 
 from agentbox.cli import main
@@ -38,13 +40,23 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.setrecursionlimit(max(sys.getrecursionlimit(), 20_000))
 EXAMPLES = int(os.environ.get("AGENTBOX_FUZZ_EXAMPLES", "40"))
 CPU_SECONDS = float(os.environ.get("AGENTBOX_FUZZ_CPU_SECONDS", "20"))
-FUZZ = settings(
+# unset: hypothesis derives the examples from each test's name alone (the same every run)
+SEED = os.environ.get("AGENTBOX_FUZZ_SEED")
+SETTINGS = settings(
     max_examples=EXAMPLES,
-    derandomize=True,
+    derandomize=SEED is None,
     deadline=None,
     database=None,
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
 )
+
+
+def fuzz(test: Callable[..., None]) -> Callable[..., None]:
+    """The fuzzer's settings, and the seed of ``AGENTBOX_FUZZ_SEED`` when one is given."""
+    test = SETTINGS(test)
+    return test if SEED is None else seed(int(SEED))(test)
+
+
 OK_CODES = {0, 1, 2, 3}
 CORRIDOR = ROOT / "docs" / "examples" / "corridor"  # the example of docs/models.md
 GRID = ROOT / "models" / "grid"
@@ -245,7 +257,7 @@ def traces(work: Path) -> list[str]:
     return [run_trace.read_text(encoding="utf-8"), check_trace.read_text(encoding="utf-8")]
 
 
-@FUZZ
+@fuzz
 @given(text=mutated(PROGRAMS))
 def test_programs(work: Path, text: str) -> None:
     path = work / "fuzz.asl"
@@ -254,7 +266,7 @@ def test_programs(work: Path, text: str) -> None:
     assert_clean(*agentbox("run", path, "--max-cycles", "25"), text)
 
 
-@FUZZ
+@fuzz
 @given(text=mutated(MAS2J), agent=st.one_of(st.just(AGENT_B), mutated([AGENT_A, AGENT_B])))
 def test_projects(work: Path, text: str, agent: str) -> None:
     (work / "b.asl").write_text(agent, encoding="utf-8")
@@ -263,7 +275,7 @@ def test_projects(work: Path, text: str, agent: str) -> None:
     assert_clean(*agentbox("run", path, "--max-cycles", "25"), text + "\n--- b.asl ---\n" + agent)
 
 
-@FUZZ
+@fuzz
 @given(data=st.data())
 def test_props_files(work: Path, data: st.DataObject) -> None:
     folder, original = data.draw(st.sampled_from(PROPS))
@@ -277,7 +289,7 @@ def test_props_files(work: Path, data: st.DataObject) -> None:
     assert_clean(*output, text)
 
 
-@FUZZ
+@fuzz
 @given(formula=mutated(FORMULAS))
 def test_ltl_formulas(formula: str) -> None:
     output = agentbox(
@@ -287,7 +299,7 @@ def test_ltl_formulas(formula: str) -> None:
     assert_clean(*output, formula)
 
 
-@FUZZ
+@fuzz
 @given(data=st.data())
 def test_traces(work: Path, traces: list[str], data: st.DataObject) -> None:
     text = data.draw(mutated_json(traces))
@@ -296,7 +308,7 @@ def test_traces(work: Path, traces: list[str], data: st.DataObject) -> None:
     assert_clean(*agentbox("replay", path, "-q"), text)
 
 
-@FUZZ
+@fuzz
 @given(text=mutated(SCENARIOS))
 def test_grid_scenarios(work: Path, text: str) -> None:
     path = work / "fuzz.toml"

@@ -18,6 +18,7 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
+import lark
 import pytest
 
 from agentbox.lang import tables
@@ -82,7 +83,7 @@ def test_a_tables_file_naming_a_function_is_refused_not_run(tmp_path: Path) -> N
         pickle.dumps(
             {
                 "grammar_sha256": tables.grammar_digest(grammar),
-                "lark": tables.lark.__version__,
+                "lark": lark.__version__,
                 "data": _Plant(marker),
                 "memo": {},
             }
