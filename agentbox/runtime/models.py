@@ -37,7 +37,7 @@ from agentbox.runtime.runner import Runner, RunOptions
 from agentbox.runtime.trace import trace_document, write_trace
 from agentbox.semantics.loader import load_agent
 from agentbox.semantics.selection import Selection, category_of
-from agentbox.semantics.state import Message
+from agentbox.semantics.state import AgentState, Message
 from agentbox.semantics.step import Transition
 
 __all__ = ["Model", "ModelEnvironment", "ModelError", "load_model", "run_model"]
@@ -70,6 +70,7 @@ class Model:
         self.agent_file = agent_file if agent_file is not None else folder / AGENT_FILE
         self.include = tuple(include)
         self.props_file = folder / f"{self.name}.props"
+        self._loaded: tuple[tuple[Any, str], AgentState] | None = None  # see agent()
 
     def origin(self) -> dict[str, Any]:
         """How a trace names this model's agent when it is not the folder's own (``--agent``,
@@ -103,15 +104,21 @@ class Model:
     def agent(
         self, scenario: Any, selection: Selection | None = None, name: str | None = None
     ) -> Agent:
-        """The domain agent, told what the scenario says."""
-
+        """The domain agent, told what the scenario says. (Its initial state, immutable, is
+        loaded once per scenario and name: a check asks for it for each property, and a large
+        world's beliefs take a while to load.)"""
+        key = (scenario, name or self.name)
+        last = self._loaded
+        if last is not None and last[0][0] is scenario and last[0][1] == key[1]:
+            return Agent(last[1], selection)
         program = parse_file(self.agent_file, list(self.include))
         state = load_agent(
             program,
-            name or self.name,
+            key[1],
             extra_beliefs=list(self.world.beliefs(scenario)),
             extra_goals=list(self.world.goals(scenario)),
         )
+        self._loaded = (key, state)
         return Agent(state, selection)
 
     def environment(self, scenario: Any, agents: Sequence[str] | None = None) -> ModelEnvironment:
