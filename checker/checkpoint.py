@@ -131,6 +131,26 @@ class _Load(pickle.Unpickler):
         return self.shared.objects[pid]
 
 
+def dump_states(ts: TransitionSystem[Any], states: list[Any]) -> bytes:
+    """`states` pickled as a checkpoint pickles them, for another worker whose system is built
+    the same way (`load_states`): a worker hands part of its level to an idle one."""
+    shared = _shared(ts)
+    buf = io.BytesIO()
+    _Dump(buf, shared).dump((shared.signature, states))
+    return buf.getvalue()
+
+
+def load_states(ts: TransitionSystem[Any], data: bytes) -> list[Any]:
+    """Read back what `dump_states` wrote (in a system built the same way)."""
+    shared = _shared(ts)
+    sign, states = _Load(io.BytesIO(data), shared).load()
+    if sign != shared.signature:
+        raise CheckpointError(
+            "the workers' systems are not built the same way: their states cannot be exchanged"
+        )
+    return list(states)
+
+
 def _atomic_write(path: Path, data: bytes) -> None:
     tmp = path.with_name(path.name + ".tmp")
     with open(tmp, "wb") as fh:

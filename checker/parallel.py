@@ -38,7 +38,7 @@ from dataclasses import dataclass, field
 from multiprocessing.connection import Connection, wait
 from typing import Any, Protocol
 
-from checker.checkpoint import load_worker, prepare, save_worker
+from checker.checkpoint import dump_states, load_states, load_worker, prepare, save_worker
 from checker.explore import Exploration
 from checker.fingerprint import collision_probability, fingerprint
 from checker.ltl.syntax import Formula
@@ -207,6 +207,25 @@ class PartitionWorker:
         info.queue = len(pending)
         info.memory_mb = current_rss_mb()
         return info, [b.tobytes() for b in out]
+
+    def give(self, counts: Sequence[int]) -> list[bytes]:
+        """Hand `counts[j]` states of this worker's level to worker j (the last ones, pickled
+        with `checker.checkpoint.dump_states`): the coordinator evens out the levels."""
+        out = []
+        for k in counts:
+            if k <= 0:
+                out.append(b"")
+                continue
+            moved, self.frontier = self.frontier[-k:], self.frontier[:-k]
+            out.append(dump_states(self.ts, moved))
+        return out
+
+    def take(self, gifts: Sequence[bytes]) -> int:
+        """Add the states other workers gave (see `give`) to this worker's level."""
+        for data in gifts:
+            if data:
+                self.frontier.extend(load_states(self.ts, data))
+        return len(self.frontier)
 
     # ---- counterexamples and results ------------------------------------------------------
 
@@ -499,6 +518,12 @@ def explore_partitioned(
                     status, violation = "violation", bad[0].violation
                     path = _counterexample(ts, backend, bad[0].violation_fp)
                     break
+                moves = rebalance([a.admitted for a in admitted])
+                if moves is not None:
+                    gifts = backend.call("give", [(moves[i],) for i in range(n)])
+                    backend.call(
+                        "take", [(tuple(gifts[i][j] for i in range(n)),) for j in range(n)]
+                    )
             fresh = True
             if plan.checkpoint is not None and plan.checkpoint.due():
                 plan.checkpoint.write(backend, states, transitions, depth, time.monotonic() - start)
@@ -548,6 +573,35 @@ def explore_partitioned(
         path=path,
         collision_probability=collision_probability(states),
     )
+
+
+BALANCE_SLACK = 0.1  # a level is evened out when a worker holds this much over the mean
+BALANCE_MIN = 8  # ... and over it by at least this many states (moving one costs a pickling)
+
+
+def rebalance(sizes: Sequence[int]) -> list[list[int]] | None:
+    """How many states each worker should hand each other (``moves[i][j]``: from i to j) so
+    that every worker's level is about the mean, or None when they are even enough. Workers
+    keep the successors they compute, so without this the worker that holds the initial
+    states would do all the work."""
+    n = len(sizes)
+    total = sum(sizes)
+    mean = total / n if n else 0.0
+    if n < 2 or max(sizes) - mean <= max(BALANCE_SLACK * mean, BALANCE_MIN):
+        return None
+    target = [total // n + (1 if i < total % n else 0) for i in range(n)]
+    surplus = [(i, sizes[i] - target[i]) for i in range(n) if sizes[i] > target[i]]
+    deficit = [(j, target[j] - sizes[j]) for j in range(n) if sizes[j] < target[j]]
+    moves = [[0] * n for _ in range(n)]
+    si = di = 0
+    while si < len(surplus) and di < len(deficit):
+        (i, extra), (j, short) = surplus[si], deficit[di]
+        k = min(extra, short)
+        moves[i][j] += k
+        surplus[si], deficit[di] = (i, extra - k), (j, short - k)
+        si += surplus[si][1] == 0
+        di += deficit[di][1] == 0
+    return moves
 
 
 def _memory(backend: Backend, infos: Sequence[StepInfo]) -> float:

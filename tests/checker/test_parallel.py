@@ -18,7 +18,7 @@ import pytest
 
 from checker import ExplicitGraph, check, graph_from_json
 from checker.cluster import available
-from checker.parallel import Distribution
+from checker.parallel import BALANCE_MIN, BALANCE_SLACK, Distribution, rebalance
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -79,6 +79,54 @@ def test_deadlock_and_limits() -> None:
         assert many.max_depth == one.max_depth, kwargs
         if one.trace is not None:
             assert many.trace is not None and len(many.trace) == len(one.trace)
+
+
+class WhoExpands:
+    """A graph that writes, for each state it expands, the expanding process's id to a file."""
+
+    def __init__(self, inner: ExplicitGraph, log: Path) -> None:
+        self.inner = inner
+        self.log = log
+        self.initial_states = inner.initial_states
+        self.evaluator = inner.evaluator
+
+    def successors(self, state: str) -> list[tuple[str, str]]:
+        with open(self.log, "a") as fh:
+            fh.write(f"{os.getpid()}\n")
+        return list(self.inner.successors(state))
+
+
+def test_two_workers_share_the_work_from_a_single_initial_state(tmp_path: Path) -> None:
+    """Workers keep the successors they compute: without evening out the levels, the worker
+    holding the one initial state expanded every state and the other none."""
+    doc = graph_doc(3000, 6)
+    doc["initial"] = ["s0"]
+    log = tmp_path / "pids"
+    ts = WhoExpands(load(doc), log)
+    one = check(load(doc), invariant="!bad", progress=False)
+    two = check(ts, invariant="!bad", progress=False, distribution=Distribution(2))  # type: ignore[arg-type]
+    assert (two.states, two.transitions) == (one.states, one.transitions)
+    counts: dict[str, int] = {}
+    for pid in log.read_text().split():
+        counts[pid] = counts.get(pid, 0) + 1
+    assert len(counts) == 2 and sum(counts.values()) == one.states
+    assert min(counts.values()) >= one.states // 3, counts
+
+
+@pytest.mark.parametrize(
+    "sizes", [[100, 0], [0, 100], [10, 10], [7, 0, 30], [1000, 1, 1, 1], [5, 3]]
+)
+def test_rebalance_evens_the_levels_out(sizes: list[int]) -> None:
+    moves = rebalance(sizes)
+    total, n = sum(sizes), len(sizes)
+    if max(sizes) - total / n <= max(BALANCE_SLACK * total / n, BALANCE_MIN):
+        assert moves is None
+        return
+    assert moves is not None
+    after = [sizes[i] - sum(moves[i]) + sum(moves[j][i] for j in range(n)) for i in range(n)]
+    assert sum(after) == total
+    assert max(after) - min(after) <= 1
+    assert all(moves[i][i] == 0 for i in range(n))
 
 
 def test_agent_system_same_figures_with_two_workers() -> None:
