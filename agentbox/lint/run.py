@@ -18,16 +18,16 @@ from pathlib import Path
 from typing import TextIO
 
 from agentbox.errors import BadInput
-from agentbox.lang.ast import ListTerm, Loc, Program, Struct
+from agentbox.lang.ast import Loc, Program, Struct
 from agentbox.lang.errors import AgentSpeakSyntaxError, display_path
-from agentbox.lang.parser import parse_file, parse_term
+from agentbox.lang.parser import parse_file
 from agentbox.lint.contexts import CONTEXT_CHECKS
 from agentbox.lint.index import Index, Key, Source, key_of
 from agentbox.lint.names import NAME_CHECKS
 from agentbox.lint.priorities import PRIORITY_CHECKS
 from agentbox.lint.registry import CHECKS, Finding, Severity
 from agentbox.lint.report import format_report, report_json, write_dot
-from agentbox.runtime.mas2j import Mas2jError, parse_mas2j
+from agentbox.runtime.mas2j import Mas2jError, option_literals, parse_mas2j
 from agentbox.runtime.models import load_model
 
 __all__ = ["ALL_CHECKS", "lint_command", "lint_sources", "load_sources", "selected_codes"]
@@ -206,27 +206,14 @@ def _project_agents(path: Path) -> tuple[list[_Agent], list[Path]]:
         if key in seen:
             continue
         seen.add(key)
-        beliefs = _option_literals(path, decl.name, "beliefs", decl.option("beliefs"))
+        try:
+            beliefs = option_literals(decl.option("beliefs"), path, decl.name, "beliefs")
+            goals = option_literals(decl.option("goals"), path, decl.name, "goals")
+        except Mas2jError as e:
+            raise BadInput(str(e)) from None
         where = Loc(str(path), 0, 0)
-        goals = _option_literals(path, decl.name, "goals", decl.option("goals"))
         out.append(_Agent(decl.name, src, tuple(beliefs), tuple((g, where) for g in goals)))
     return out, mas.source_folders()
-
-
-def _option_literals(path: Path, agent: str, option: str, text: str | None) -> list[Struct]:
-    """The literals of a ``.mas2j`` agent's ``beliefs=``/``goals=`` option; one that is not a
-    list of literals is bad input."""
-    if not text:
-        return []
-    bad = f"{path}: agent {agent}: the {option} option {text!r}"
-    try:
-        t = parse_term(f"[{text}]", str(path))
-    except AgentSpeakSyntaxError as e:
-        raise BadInput(f"{bad}: {e.message}") from None
-    items = t.items if isinstance(t, ListTerm) else ()
-    if not all(isinstance(i, Struct) for i in items):
-        raise BadInput(f"{bad} is not a list of literals")
-    return [i for i in items if isinstance(i, Struct)]
 
 
 _TELL = {"tell", "signal"}

@@ -22,10 +22,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import NamedTuple
 
-from agentbox.lang.ast import Directive, Program
+from agentbox.lang.ast import Directive, ListTerm, Program, Struct
+from agentbox.lang.errors import AgentSpeakSyntaxError
 from agentbox.lang.files import read_text
+from agentbox.lang.parser import parse_term
 
-__all__ = ["AgentDecl", "Mas2jError", "MasDecl", "parse_mas2j", "source_urls"]
+__all__ = ["AgentDecl", "Mas2jError", "MasDecl", "option_literals", "parse_mas2j", "source_urls"]
 
 
 # ``ag #N`` makes N agents: a bound well above any real system, so a typo cannot make a run
@@ -451,4 +453,21 @@ def _included(items: tuple[object, ...]) -> list[Program]:
                 out.append(item.included)
             if item.items is not None:
                 out.extend(_included(item.items))
+    return out
+
+
+def option_literals(text: str | None, where: Path, agent: str, option: str) -> list[Struct]:
+    """The literals of an agent's ``beliefs=`` or ``goals=`` option (none when absent); one
+    that is not a list of literals is a :class:`Mas2jError` against the ``.mas2j`` file."""
+    if not text:
+        return []
+    bad = f"{where}: agent {agent}: the {option} option {text!r}"
+    try:
+        t = parse_term(f"[{text}]", str(where))
+    except AgentSpeakSyntaxError as e:
+        raise Mas2jError(f"{bad}: {e.message}") from None
+    items = t.items if isinstance(t, ListTerm) else ()
+    out = [i for i in items if isinstance(i, Struct)]
+    if len(out) != len(items):
+        raise Mas2jError(f"{bad} is not a list of literals")
     return out

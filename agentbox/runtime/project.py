@@ -12,12 +12,17 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from agentbox.lang.ast import ListTerm, Program, Struct
-from agentbox.lang.errors import AgentSpeakSyntaxError
-from agentbox.lang.parser import parse_file, parse_term
+from agentbox.lang.ast import Program, Struct
+from agentbox.lang.parser import parse_file
 from agentbox.runtime.agent import Agent
 from agentbox.runtime.environment import Environment, EnvironmentError, load_environment
-from agentbox.runtime.mas2j import Mas2jError, parse_mas2j, source_urls, unique_name
+from agentbox.runtime.mas2j import (
+    Mas2jError,
+    option_literals,
+    parse_mas2j,
+    source_urls,
+    unique_name,
+)
 from agentbox.runtime.pyfile import ACTIONS_FILE, PythonFileError, load_actions
 from agentbox.semantics.loader import load_agent
 from agentbox.semantics.selection import Selection
@@ -66,25 +71,6 @@ def _agent(
         load_agent(program, name, extra_beliefs=beliefs or [], extra_goals=goals or [], urls=urls),
         selection,
     )
-
-
-def _literals(text: str | None, where: Path, agent: str, option: str) -> list[Struct]:
-    """The literals of an agent's ``beliefs=`` or ``goals=`` option, with errors reported
-    against the ``.mas2j`` file that gives them."""
-    if not text:
-        return []
-    bad = f"{where}: agent {agent}: the {option} option {text!r}"
-    try:
-        t = parse_term(f"[{text}]", str(where))
-    except AgentSpeakSyntaxError as e:
-        raise ProjectError(f"{bad}: {e.message}") from None
-    assert isinstance(t, ListTerm)
-    out = []
-    for item in t.items:
-        if not isinstance(item, Struct):
-            raise ProjectError(f"{bad} is not a list of literals")
-        out.append(item)
-    return out
 
 
 def load_project(
@@ -160,8 +146,11 @@ def _from_mas2j(
         if not source.is_file():
             raise ProjectError(f"{path}: the source of agent {decl.name} was not found ({source})")
         search = [*include, *(str(folder) for folder in mas.source_folders())]
-        beliefs = _literals(decl.option("beliefs"), path, decl.name, "beliefs")
-        goals = _literals(decl.option("goals"), path, decl.name, "goals")
+        try:
+            beliefs = option_literals(decl.option("beliefs"), path, decl.name, "beliefs")
+            goals = option_literals(decl.option("goals"), path, decl.name, "goals")
+        except Mas2jError as e:
+            raise ProjectError(str(e)) from None
         for declared in decl.names():
             name = unique_name(declared, taken)
             taken.add(name)

@@ -10,7 +10,7 @@ from typing import Any, TextIO
 
 from agentbox.errors import BadInput
 from agentbox.lang.files import read_text
-from agentbox.runtime.commands import chosen_selection
+from agentbox.runtime.commands import check_trace_file, chosen_selection
 from agentbox.runtime.models import Model, ModelError, load_model
 from agentbox.runtime.trace import write_trace
 from agentbox.verify.checking import (
@@ -150,9 +150,9 @@ def check_command(
     out = out or sys.stdout
     err = err or sys.stderr
     memory_mb = _memory_limit(memory_limit)
-    for f in (trace_file, html_file):
+    for option, f in (("--trace", trace_file), ("--html", html_file)):
         if f is not None:
-            writable(f)  # before the search, not after it
+            check_trace_file(f, option)  # before the search, not after it
     try:
         model = load_model(target, agent_file, include_path or ())
         chosen_scenario = model.scenario(scenario)
@@ -323,22 +323,6 @@ def _memory_limit(limit: str | float | None) -> float | None:
     if limit <= 0:
         raise BadInput("--memory-limit: the memory size must be more than 0")
     return float(limit)
-
-
-def writable(file: str) -> None:
-    """Raise :class:`BadInput` unless ``file`` can be written (tried: permissions, read-only
-    file systems and folders that do not exist), leaving no file behind."""
-    p = Path(file)
-    if not p.resolve().parent.is_dir():
-        raise BadInput(f"{file}: the folder does not exist")
-    existed = p.exists()
-    try:
-        with open(p, "a", encoding="utf-8"):
-            pass
-    except OSError as e:
-        raise BadInput(f"{file}: cannot write it ({e.strerror})") from None
-    if not existed:
-        p.unlink()
 
 
 def _progress(name: str, err: TextIO) -> Any:

@@ -67,7 +67,10 @@ def test_an_unwritable_output_is_refused_before_the_search(
 ) -> None:
     done = cli(capsys, "check", GRID, "--scenario", "paper", "--all", option, "/proc/cex.out")
     assert done.code == 2
-    assert done.first == "agentbox: /proc/cex.out: cannot write it (No such file or directory)"
+    assert (
+        done.first
+        == f"agentbox: {option} /proc/cex.out: cannot write it (No such file or directory)"
+    )
     assert "property" not in done.out, "the search ran before the output was checked"
 
 

@@ -178,7 +178,7 @@ def test_a_tampered_trace_does_not_replay(tmp_path: Path) -> None:
         (["check", "examples", "--all"], "not a model folder"),
         (
             ["check", "models/grid", "--all", "--trace", "/nonexistent/dir/x.json"],
-            "the folder does not exist",
+            "--trace /nonexistent/dir/x.json: the folder /nonexistent/dir does not exist",
         ),
         (
             ["check", "models/grid", "--all", "--props", "nosuch.props"],
