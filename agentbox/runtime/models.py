@@ -70,7 +70,7 @@ class Model:
         self.agent_file = agent_file if agent_file is not None else folder / AGENT_FILE
         self.include = tuple(include)
         self.props_file = folder / f"{self.name}.props"
-        self._loaded: tuple[tuple[Any, str], AgentState] | None = None  # see agent()
+        self._loaded: tuple[Any, str, AgentState] | None = None  # see agent()
 
     def origin(self) -> dict[str, Any]:
         """How a trace names this model's agent when it is not the folder's own (``--agent``,
@@ -107,18 +107,18 @@ class Model:
         """The domain agent, told what the scenario says. (Its initial state, immutable, is
         loaded once per scenario and name: a check asks for it for each property, and a large
         world's beliefs take a while to load.)"""
-        key = (scenario, name or self.name)
+        name = name or self.name
         last = self._loaded
-        if last is not None and last[0][0] is scenario and last[0][1] == key[1]:
-            return Agent(last[1], selection)
+        if last is not None and last[0] is scenario and last[1] == name:
+            return Agent(last[2], selection)
         program = parse_file(self.agent_file, list(self.include))
         state = load_agent(
             program,
-            key[1],
+            name,
             extra_beliefs=list(self.world.beliefs(scenario)),
             extra_goals=list(self.world.goals(scenario)),
         )
-        self._loaded = (key, state)
+        self._loaded = (scenario, name, state)
         return Agent(state, selection)
 
     def environment(self, scenario: Any, agents: Sequence[str] | None = None) -> ModelEnvironment:

@@ -26,11 +26,12 @@ from checker.walks import random_walks as walk
 
 __all__ = [
     "GrowthWatch",
+    "NameCheck",
     "Verification",
     "build_system",
+    "check_names",
     "check_property",
     "checking_model",
-    "unknown_atoms",
 ]
 
 # With every schedule explored, liveness needs the scheduler to be fair: each intention that
@@ -304,43 +305,69 @@ def _hops(system: AgentSystem, before: TraceStep, after: TraceStep) -> list[Trac
     return out
 
 
-def unknown_atoms(
+@dataclass(frozen=True)
+class NameCheck:
+    """What the names of a command's properties say, before any search: the first property
+    with an atom that names nothing (and its error), and warnings for the others' doubtful
+    names (:func:`check_names`)."""
+
+    unknown: tuple[Property, Exception] | None
+    warnings: tuple[str, ...]
+
+
+def check_names(
     model: Model,
     scenario: Any,
     props: list[Property],
     *,
     selection: Selection | None = None,
-) -> tuple[Property, Exception] | None:
-    """The first property with an atom that names nothing in the agent or the model (a
-    misspelt category, plan label or proposition), with the error, before any search starts:
-    such an atom is never true and would make the property hold vacuously."""
-    formulas = [(p, parse(p.expanded())) for p in props]
-    every = sorted(set().union(*(formula_atoms(f) for _, f in formulas)))
+) -> NameCheck:
+    """The names of ``props`` against the agent and the model, before any search starts.
+
+    An atom that names nothing in the agent or the model (a misspelt category, plan label or
+    proposition) is an error: it is never true and would make the property hold vacuously.
+    An atom testing a belief, goal, event or action named nowhere in the agent's program,
+    its model's declared percepts, or the percepts and messages of the model's first rounds
+    (``believes(colision)``) gets a warning: most likely a misspelling, though a message of
+    another agent could still bring the name."""
+    formulas = [(p, sorted(formula_atoms(parse(p.expanded())))) for p in props]
+    every = sorted({a for _, atoms in formulas for a in atoms})
     system = build_system(model, scenario, selection=selection, record=features(every))
-    for prop, formula in formulas:
-        for atom in sorted(formula_atoms(formula)):
+    for prop, atoms in formulas:
+        for atom in atoms:
             try:
                 system.evaluator(atom)
             except UnknownAtom as e:
-                return prop, e
-    return None
+                return NameCheck((prop, e), ())
+    known = _names_given(system, getattr(model.world, "percept_signatures", ()))
+    functors = sorted({f for f, _ in known})
+    world_atoms = {p.split("(")[0] for p in system.model.propositions()}
+    warnings = []
+    for prop, atoms in formulas:
+        for atom in atoms:
+            literal = literal_of(argument(atom))
+            if literal is None or signature(literal) in known:
+                continue
+            sig = f"{literal.functor}/{len(literal.args)}"
+            if literal.functor in world_atoms:
+                test = atom.split("(")[0]
+                hint = f" ({literal.functor} is an atom of the world: test it without {test})"
+            else:
+                hint = did_you_mean(literal.functor, functors)
+            warnings.append(
+                f"warning: {prop.name}: {atom}: nothing in the agent's program or its world "
+                f"names {sig}{hint}, so the atom may never be true"
+            )
+    return NameCheck(None, tuple(warnings))
 
 
 WORLD_ROUNDS = 3  # rounds of the model's outcomes whose percepts and messages are read
+WORLD_WIDTH = 64  # worlds of each of those rounds read at most
 
 
-def unfamiliar_atoms(
-    model: Model,
-    scenario: Any,
-    props: list[Property],
-    *,
-    selection: Selection | None = None,
-) -> list[str]:
-    """Warnings for the atoms that test a belief, goal or event named nowhere in the agent's
-    program, its model's declared percepts, or the percepts and messages of the model's first
-    rounds (``believes(colision)``): most likely a misspelling, which would make the property
-    hold for no reason. (The first properties' atoms must have passed :func:`unknown_atoms`.)"""
-    system = build_system(model, scenario, selection=selection)
+def _names_given(system: AgentSystem, declared: Sequence[str]) -> set[tuple[str, int]]:
+    """The signatures the agent's program names, with those its world gives in its first
+    rounds and those the model declares."""
     agent = system.start.agent
     world: list[Any] = []
     frontier = [system.start.world]
@@ -348,24 +375,5 @@ def unfamiliar_atoms(
         for w in frontier:
             world.extend(system.model.percepts(w, agent.name))
             world.extend(m.content for m in system.model.messages(w, agent.name))
-        frontier = [w for f in frontier for _, w in system.model.outcomes(f)][:64]
-    declared = getattr(model.world, "percept_signatures", ())
-    known = mentioned(agent, [t for t in world if isinstance(t, Struct)], declared)
-    functors = sorted({f for f, _ in known})
-    world_atoms = {p.split("(")[0] for p in system.model.propositions()}
-    out: list[str] = []
-    for prop in props:
-        for atom in sorted(formula_atoms(parse(prop.expanded()))):
-            literal = literal_of(argument(atom))
-            if literal is None or signature(literal) in known:
-                continue
-            sig = f"{literal.functor}/{len(literal.args)}"
-            if literal.functor in world_atoms:
-                hint = f" ({literal.functor} is an atom of the world: test it without {atom.split('(')[0]})"
-            else:
-                hint = did_you_mean(literal.functor, functors)
-            out.append(
-                f"warning: {prop.name}: {atom}: nothing in the agent's program or its world "
-                f"names {sig}{hint}, so the atom may never be true"
-            )
-    return out
+        frontier = [w for f in frontier for _, w in system.model.outcomes(f)][:WORLD_WIDTH]
+    return mentioned(agent, [t for t in world if isinstance(t, Struct)], declared)

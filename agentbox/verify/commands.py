@@ -15,10 +15,9 @@ from agentbox.runtime.models import Model, ModelError, load_model
 from agentbox.runtime.trace import write_trace
 from agentbox.verify.checking import (
     Verification,
+    check_names,
     check_property,
     prepare,
-    unfamiliar_atoms,
-    unknown_atoms,
 )
 from agentbox.verify.explain import explain, format_steps
 from agentbox.verify.html import write_viewer
@@ -175,10 +174,10 @@ def check_command(
             err.write(message + "\n")
             err.flush()
 
-    bad = unknown_atoms(model, chosen_scenario, props, selection=sel)
-    if bad is not None:  # before any search: a misspelt name would make a property vacuous
-        raise BadInput(f"{_where(bad[0])}: {bad[1]}")
-    for message in unfamiliar_atoms(model, chosen_scenario, props, selection=sel):
+    names = check_names(model, chosen_scenario, props, selection=sel)
+    if names.unknown is not None:  # before any search: a misspelt name makes it vacuous
+        raise BadInput(f"{_where(names.unknown[0])}: {names.unknown[1]}")
+    for message in names.warnings:
         err.write(message + "\n")
     err.flush()
     interrupted = False
