@@ -49,7 +49,7 @@ def order_key(t: Term) -> Key:
             return (4, 1, int(name[1:]), name)
         return (4, 1, -1, name) if name[0] == "_" else (4, 0, name)
     # expressions, plan terms: Jason's are structures named by their operator
-    return (3, _DEFAULT_NS, _OTHER_NAMES.get(type(t).__name__, "{"), False, (), (), repr(t))
+    return (3, _DEFAULT_NS, _OTHER_NAMES.get(type(t).__name__, "{"), False, (), (), _node_key(t))
 
 
 # Jason's literals are in the namespace ``default`` unless one is written
@@ -62,6 +62,24 @@ _OTHER_NAMES = {
     "Or": "|",
     "Not": "not",
 }
+
+
+def _node_key(x: object) -> Key:
+    """The key of an expression or a plan term, field by field: its terms in the standard
+    order (so ``0`` and ``0.0`` alike, as they print and read back), the rest by kind."""
+    if x is None:
+        return (0,)
+    if type(x) in _TERMS:
+        return (1, order_key(x))  # type: ignore[arg-type]
+    if isinstance(x, tuple):
+        return (2, tuple(_node_key(i) for i in x))
+    fields = getattr(x, "_fields", None)
+    if fields is not None:
+        return (3, type(x).__name__, tuple(_node_key(getattr(x, f)) for f in fields))
+    return (4, str(x))
+
+
+_TERMS = frozenset({Number, String, ListTerm, Struct, Var})
 
 
 def _ns_key(ns: Term) -> Key:

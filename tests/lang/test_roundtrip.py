@@ -4,7 +4,20 @@ from __future__ import annotations
 
 from hypothesis import HealthCheck, given, settings
 
-from agentbox.lang.ast import Plan, Program, Term
+from agentbox.lang.ast import (
+    CodeTerm,
+    Deed,
+    DeedKind,
+    Number,
+    Plan,
+    Program,
+    RelExpr,
+    RelOp,
+    String,
+    Struct,
+    Term,
+)
+from agentbox.lang.order import sorted_annots
 from agentbox.lang.parser import parse_body, parse_plan, parse_program, parse_term
 from agentbox.lang.printer import format_term, print_body, print_plan, print_program
 
@@ -41,3 +54,23 @@ def test_programs_read_back(program: Program) -> None:
     again = parse_program(text, resolve_includes=False)
     assert again == program, text
     assert print_program(again) == text
+
+
+def test_plan_terms_in_annotations_keep_their_order_when_a_number_reads_back_as_int() -> None:
+    """``0.0`` prints as ``0`` and reads back as the int: annotations that are plan terms are
+    ordered by their terms' values, so the read-back program is the printed one."""
+    as_float = Struct(
+        "begin",
+        annots=sorted_annots(
+            [
+                CodeTerm((Deed(DeedKind.DEL_ADD_BEL, Struct("n")), _unify(Number(0.0), Number(0)))),
+                CodeTerm((Deed(DeedKind.DEL_ADD_BEL, Struct("n")), _unify(Number(0), String("")))),
+            ]
+        ),
+    )
+    text = format_term(as_float)
+    assert parse_term(text) == as_float, text
+
+
+def _unify(left: Term, right: Term) -> Deed:
+    return Deed(DeedKind.CONSTRAINT, RelExpr(RelOp.UNIFY, left, right))
