@@ -7,11 +7,11 @@ VENV    := .venv
 BIN     := $(VENV)/bin
 STAMP   := $(VENV)/.installed-stamp
 # Debian packages the tests need: the command each provides, then the package name.
-DEB_TOOLS := spin:spin chromium:chromium chromedriver:chromium-driver rosmaster:python3-rosmaster
+DEB_TOOLS := cc:gcc spin:spin chromium:chromium chromedriver:chromium-driver rosmaster:python3-rosmaster
 # Debian Python modules the ROS 1 tests need (for the system python3): module, then package.
 DEB_PY := rospy:python3-rospy std_msgs:python3-std-msgs geometry_msgs:python3-geometry-msgs nav_msgs:python3-nav-msgs sensor_msgs:python3-sensor-msgs
 
-.PHONY: demo test lint typecheck unit bench system-deps clean tables bytecode
+.PHONY: demo test lint typecheck unit bench system-deps clean tables bytecode native
 
 # reinstall when the project's metadata or its set of packages changes
 $(STAMP): pyproject.toml $(wildcard agentbox/*/__init__.py checker/__init__.py checker/*/__init__.py)
@@ -20,7 +20,7 @@ $(STAMP): pyproject.toml $(wildcard agentbox/*/__init__.py checker/__init__.py c
 	$(BIN)/python -m pip install --quiet -e '.[dev,ros,cluster]'
 	touch $(STAMP)
 
-demo: bytecode
+demo: bytecode native
 	$(BIN)/agentbox run models/grid --scenario paper
 
 # compiled modules written ahead, so that each `agentbox` start reads them even where Python is
@@ -28,12 +28,19 @@ demo: bytecode
 bytecode: $(STAMP)
 	@$(BIN)/python -m compileall -q agentbox checker >/dev/null
 
+# the reasoning cycle's hot modules compiled to C (mypyc; about a minute, again after they are
+# edited); without a C compiler the pure-Python modules run, slower (agentbox/native.py)
+native: $(STAMP)
+	@$(BIN)/python tools/compile_native.py
+
 system-deps:
 	@missing=""; \
 	for pair in $(DEB_TOOLS); do \
 	  cmd=$${pair%%:*}; pkg=$${pair#*:}; \
 	  command -v $$cmd >/dev/null 2>&1 || missing="$$missing $$pkg"; \
 	done; \
+	[ -e "$$($(PYTHON) -c 'import sysconfig; print(sysconfig.get_paths()["include"])')/Python.h" ] || \
+	  missing="$$missing python3-dev"; \
 	for pair in $(DEB_PY); do \
 	  mod=$${pair%%:*}; pkg=$${pair#*:}; \
 	  /usr/bin/python3 -c "import $$mod" >/dev/null 2>&1 || missing="$$missing $$pkg"; \
@@ -56,8 +63,10 @@ typecheck: $(STAMP)
 	$(BIN)/mypy models/mail/model.py
 	$(BIN)/mypy docs/examples/corridor/model.py
 
-unit: bytecode system-deps
+# the suite on the compiled modules, then the engine's own tests on the pure-Python ones
+unit: system-deps bytecode native
 	$(BIN)/pytest
+	AGENTBOX_PURE_PYTHON=1 $(BIN)/pytest tests/semantics tests/conformance
 
 test: lint typecheck unit
 
@@ -65,8 +74,9 @@ test: lint typecheck unit
 tables: $(STAMP)
 	$(BIN)/python -m agentbox.lang.tables
 
-bench: bytecode
+bench: bytecode native
 	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b; done
 
 clean:
+	-$(BIN)/python tools/compile_native.py --clean
 	rm -rf $(VENV) build dist *.egg-info .pytest_cache .mypy_cache .ruff_cache .hypothesis

@@ -13,6 +13,10 @@ from __future__ import annotations
 import importlib
 from typing import TYPE_CHECKING, Any
 
+from agentbox import native
+
+native.guard()  # compiled modules only while they match their source
+
 if TYPE_CHECKING:
     from agentbox.api import (
         Agent,

@@ -28,7 +28,6 @@ import pickle
 import random
 import sys
 import time
-import types
 from array import array
 from collections.abc import Iterable
 from pathlib import Path
@@ -65,7 +64,7 @@ class _Walk(pickle.Pickler):
             return None
         self.table[id(obj)] = len(self.keep)
         self.keep.append(obj)
-        if isinstance(obj, types.FunctionType | types.BuiltinFunctionType | types.MethodType):
+        if callable(obj):  # functions, and closures compiled by mypyc (objects with __call__)
             return len(self.keep) - 1
         return None
 

@@ -20,7 +20,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterator
 from enum import StrEnum
-from typing import Final, TypeAlias
+from typing import Any, ClassVar, Final, TypeAlias
 
 __all__ = [
     "FALSE",
@@ -68,10 +68,20 @@ __all__ = [
 ]
 
 
+def by_constructor(obj: Any) -> tuple[object, tuple[object, ...]]:
+    """How a node pickles: its class and the arguments that rebuild it (``_init_args``), since
+    a compiled (mypyc) class's ``Final`` attributes cannot be set by unpickling."""
+    return type(obj), tuple(getattr(obj, a) for a in obj._init_args)
+
+
 class Loc:
     """A position in a source file (1-based line and column)."""
 
     __slots__ = ("column", "file", "line")
+    _init_args: ClassVar[tuple[str, ...]] = ("file", "line", "column")
+
+    def __reduce__(self) -> tuple[object, tuple[object, ...]]:
+        return by_constructor(self)
 
     def __init__(self, file: str, line: int, column: int) -> None:
         self.file: Final = file
@@ -122,6 +132,11 @@ class Term:
     """
 
     __slots__ = ()
+    _init_args: ClassVar[tuple[str, ...]] = ()
+
+    def __reduce__(self) -> tuple[object, tuple[object, ...]]:
+        return by_constructor(self)
+
     ground: bool
     inert: bool
     loc: Loc | None
@@ -138,6 +153,7 @@ class Number(Term):
     ``1.1805916207174113E21``), so arithmetic gives Jason's results. ``1 == 1.0``."""
 
     __slots__ = ("loc", "value")
+    _init_args: ClassVar[tuple[str, ...]] = ("value", "loc")
     ground = True
     inert = True
 
@@ -169,6 +185,7 @@ class String(Term):
     """A string literal, written ``"..."``."""
 
     __slots__ = ("loc", "value")
+    _init_args: ClassVar[tuple[str, ...]] = ("value", "loc")
     ground = True
     inert = True
 
@@ -195,6 +212,7 @@ class Var(Term):
     """A variable. ``annots`` holds annotations written on the variable (``X[source(a)]``)."""
 
     __slots__ = ("annots", "loc", "name", "negated", "ns")
+    _init_args: ClassVar[tuple[str, ...]] = ("name", "annots", "negated", "ns", "loc")
     ground = False
     inert = False
 
@@ -241,6 +259,7 @@ class Struct(Term):
     """
 
     __slots__ = ("_hash", "annots", "args", "functor", "ground", "inert", "loc", "negated", "ns")
+    _init_args: ClassVar[tuple[str, ...]] = ("functor", "args", "annots", "negated", "ns", "loc")
 
     def __init__(
         self,
@@ -349,6 +368,7 @@ class ListTerm(Term):
     """
 
     __slots__ = ("_hash", "ground", "inert", "items", "loc", "tail")
+    _init_args: ClassVar[tuple[str, ...]] = ("items", "tail", "loc")
 
     def __init__(
         self, items: tuple[Term, ...], tail: Term | None = None, loc: Loc | None = None
@@ -432,7 +452,7 @@ class ExprNode(Term):
     """Shared equality and hashing for expression nodes: their fields other than ``loc``."""
 
     __slots__ = ("_hash", "ground", "loc")
-    _fields: tuple[str, ...] = ()
+    _fields: ClassVar[tuple[str, ...]] = ()
     _hash: int | None
     inert = False
 
@@ -457,6 +477,7 @@ class BinOp(ExprNode):
     """An arithmetic expression ``left op right``."""
 
     __slots__ = ("left", "op", "right")
+    _init_args: ClassVar[tuple[str, ...]] = ("op", "left", "right", "loc")
     _fields = ("op", "left", "right")
 
     def __init__(self, op: ArithOp, left: Term, right: Term, loc: Loc | None = None) -> None:
@@ -472,6 +493,7 @@ class UnaryMinus(ExprNode):
     """Arithmetic negation ``-operand``."""
 
     __slots__ = ("operand",)
+    _init_args: ClassVar[tuple[str, ...]] = ("operand", "loc")
     _fields = ("operand",)
 
     def __init__(self, operand: Term, loc: Loc | None = None) -> None:
@@ -485,6 +507,7 @@ class RelExpr(ExprNode):
     """A relational expression ``left op right`` (comparison, unification or ``=..``)."""
 
     __slots__ = ("left", "op", "right")
+    _init_args: ClassVar[tuple[str, ...]] = ("op", "left", "right", "loc")
     _fields = ("op", "left", "right")
 
     def __init__(self, op: RelOp, left: Term, right: Term, loc: Loc | None = None) -> None:
@@ -500,6 +523,7 @@ class And(ExprNode):
     """Conjunction ``left & right``."""
 
     __slots__ = ("left", "right")
+    _init_args: ClassVar[tuple[str, ...]] = ("left", "right", "loc")
     _fields = ("left", "right")
 
     def __init__(self, left: Term, right: Term, loc: Loc | None = None) -> None:
@@ -514,6 +538,7 @@ class Or(ExprNode):
     """Disjunction ``left | right``."""
 
     __slots__ = ("left", "right")
+    _init_args: ClassVar[tuple[str, ...]] = ("left", "right", "loc")
     _fields = ("left", "right")
 
     def __init__(self, left: Term, right: Term, loc: Loc | None = None) -> None:
@@ -528,6 +553,7 @@ class Not(ExprNode):
     """Negation as failure ``not operand``."""
 
     __slots__ = ("operand",)
+    _init_args: ClassVar[tuple[str, ...]] = ("operand", "loc")
     _fields = ("operand",)
 
     def __init__(self, operand: Term, loc: Loc | None = None) -> None:
@@ -565,6 +591,10 @@ class Trigger:
     """A triggering event ``+!g(X)``: operator, type and literal (a struct or a variable)."""
 
     __slots__ = ("_hash", "literal", "loc", "op", "type")
+    _init_args: ClassVar[tuple[str, ...]] = ("op", "type", "literal", "loc")
+
+    def __reduce__(self) -> tuple[object, tuple[object, ...]]:
+        return by_constructor(self)
 
     def __init__(
         self, op: TriggerOp, type: TriggerType, literal: Term, loc: Loc | None = None
@@ -623,7 +653,12 @@ class _Record:
     """Equality, hashing and repr over ``_fields`` (never ``loc``) for the plan-level nodes."""
 
     __slots__ = ()
-    _fields: tuple[str, ...] = ()
+    _init_args: ClassVar[tuple[str, ...]] = ()
+
+    def __reduce__(self) -> tuple[object, tuple[object, ...]]:
+        return by_constructor(self)
+
+    _fields: ClassVar[tuple[str, ...]] = ()
 
     def _key(self) -> tuple[object, ...]:
         return tuple(getattr(self, f) for f in self._fields)
@@ -644,6 +679,7 @@ class Deed(_Record):
     or a constraint, applied to ``term``."""
 
     __slots__ = ("kind", "loc", "term")
+    _init_args: ClassVar[tuple[str, ...]] = ("kind", "term", "loc")
     _fields = ("kind", "term")
 
     def __init__(self, kind: DeedKind, term: Term, loc: Loc | None = None) -> None:
@@ -656,6 +692,7 @@ class If(_Record):
     """``if (c1) {b1} elif (c2) {b2} ... else {bn}``: guarded branches and an optional else."""
 
     __slots__ = ("branches", "else_body", "loc")
+    _init_args: ClassVar[tuple[str, ...]] = ("branches", "else_body", "loc")
     _fields = ("branches", "else_body")
 
     def __init__(
@@ -673,6 +710,7 @@ class While(_Record):
     """``while (c) {body}``: the condition is re-evaluated, with fresh bindings, each time."""
 
     __slots__ = ("body", "condition", "loc")
+    _init_args: ClassVar[tuple[str, ...]] = ("condition", "body", "loc")
     _fields = ("condition", "body")
 
     def __init__(self, condition: Term, body: Body, loc: Loc | None = None) -> None:
@@ -685,6 +723,7 @@ class For(_Record):
     """``for (c) {body}``: the body runs once for each solution of the condition."""
 
     __slots__ = ("body", "condition", "loc")
+    _init_args: ClassVar[tuple[str, ...]] = ("condition", "body", "loc")
     _fields = ("condition", "body")
 
     def __init__(self, condition: Term, body: Body, loc: Loc | None = None) -> None:
@@ -697,6 +736,7 @@ class Fork(_Record):
     """``b1 |&| b2`` (``join="and"``: all branches) or ``b1 ||| b2`` (``"or"``: the first)."""
 
     __slots__ = ("branches", "join", "loc")
+    _init_args: ClassVar[tuple[str, ...]] = ("join", "branches", "loc")
     _fields = ("join", "branches")
 
     def __init__(self, join: str, branches: tuple[Body, ...], loc: Loc | None = None) -> None:
@@ -726,6 +766,16 @@ class Plan(_Record):
         "subplans",
         "trigger",
     )
+    _init_args: ClassVar[tuple[str, ...]] = (
+        "trigger",
+        "context",
+        "body",
+        "label",
+        "annots",
+        "goal_condition",
+        "subplans",
+        "loc",
+    )
     _fields = ("label", "annots", "trigger", "context", "goal_condition", "body", "subplans")
 
     def __init__(
@@ -753,6 +803,7 @@ class Rule(_Record):
     """A rule ``head :- body.`` (Prolog-like clause used by queries)."""
 
     __slots__ = ("body", "head", "loc")
+    _init_args: ClassVar[tuple[str, ...]] = ("head", "body", "loc")
     _fields = ("head", "body")
 
     def __init__(self, head: Struct, body: Term, loc: Loc | None = None) -> None:
@@ -761,7 +812,7 @@ class Rule(_Record):
         self.loc = loc
 
 
-class CodeTerm(_Record, Term):
+class CodeTerm(Term):
     """A plan, trigger, plan body or rule written as a term in braces (``{ +!g <- a }``).
 
     ``bare``: a body taken out of a plan or of a longer body by unification (``B`` of
@@ -769,6 +820,7 @@ class CodeTerm(_Record, Term):
     ``PlanBodyImpl.isTerm`` is false); it takes no part in equality."""
 
     __slots__ = ("bare", "code", "loc")
+    _init_args: ClassVar[tuple[str, ...]] = ("code", "loc", "bare")
     _fields = ("code",)
     ground = False
     inert = False
@@ -779,6 +831,16 @@ class CodeTerm(_Record, Term):
         self.code: Final = code
         self.loc = loc
         self.bare = bare
+
+    # _Record's methods written out: a compiled (mypyc) class has one base class
+    def __eq__(self, other: object) -> bool:
+        return self is other or (type(other) is CodeTerm and self.code == other.code)
+
+    def __hash__(self) -> int:
+        return hash(("CodeTerm", self.code))
+
+    def __repr__(self) -> str:
+        return f"CodeTerm(code={self.code!r})"
 
     def as_trigger(self) -> Trigger | None:
         """The triggering event this term names, if it names one: ``{+!g}`` is read as a
@@ -799,6 +861,7 @@ class Goal(_Record):
     """An initial goal ``!g.``."""
 
     __slots__ = ("literal", "loc")
+    _init_args: ClassVar[tuple[str, ...]] = ("literal", "loc")
     _fields = ("literal",)
 
     def __init__(self, literal: Struct, loc: Loc | None = None) -> None:
@@ -814,6 +877,7 @@ class Directive(_Record):
     """
 
     __slots__ = ("annots", "args", "included", "items", "loc", "name")
+    _init_args: ClassVar[tuple[str, ...]] = ("name", "args", "annots", "items", "included", "loc")
     _fields = ("name", "args", "annots", "items")
 
     def __init__(
@@ -841,6 +905,7 @@ class Program(_Record):
     directives). Use :meth:`components` for the program with includes expanded."""
 
     __slots__ = ("items", "source")
+    _init_args: ClassVar[tuple[str, ...]] = ("items", "source")
     _fields = ("items",)
 
     def __init__(self, items: tuple[Item, ...], source: str = "<string>") -> None:

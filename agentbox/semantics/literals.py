@@ -53,7 +53,7 @@ def is_canonical(names: tuple[str, ...]) -> bool:
     return names == _CANONICAL[: len(names)]
 
 
-_SELF_ONLY = (SOURCE_SELF,)
+_SELF_ONLY: tuple[Term, ...] = (SOURCE_SELF,)  # variable length: mypyc keeps its identity
 
 
 _BUILDERS: dict[int, tuple[Term, Any]] = {}

@@ -14,6 +14,8 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Sequence
 from typing import TYPE_CHECKING, Any
 
+from mypy_extensions import mypyc_attr
+
 from agentbox.lang.ast import (
     CodeTerm,
     Plan,
@@ -53,6 +55,7 @@ class LoadError(Exception):
     """A program that parses but cannot be loaded (e.g. a bad directive), with its location."""
 
 
+@mypyc_attr(serializable=True)  # compiled: pickle makes it without calling __init__
 class CompiledPlan:
     """A plan ready for the interpreter: its trigger split for indexing, its body as a shared
     continuation chain, its variables and flags precomputed."""
@@ -144,6 +147,7 @@ def _is_jag(t: Trigger) -> bool:
     )
 
 
+@mypyc_attr(serializable=True)  # compiled: pickle makes it without calling __init__
 class PlanLibrary:
     """The plans of an agent, in order, indexed by trigger kind, functor and arity.
 
@@ -251,6 +255,7 @@ class PlanLibrary:
         return len(self.plans)
 
 
+@mypyc_attr(serializable=True)  # compiled: pickle makes it without calling __init__
 class AgentConfig:
     """What does not change while an agent runs: its name, the internal actions and functions
     it can call, the interpreter's settings and, when the agent runs in a system that knows

@@ -17,6 +17,8 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
+from mypy_extensions import mypyc_attr
+
 from agentbox.lang.ast import Formula, Struct, Term, Trigger
 from agentbox.lang.printer import format_term, print_trigger
 from agentbox.semantics.beliefs import BeliefBase
@@ -41,6 +43,7 @@ __all__ = [
 ]
 
 
+@mypyc_attr(serializable=True)  # compiled: pickle makes it without calling __init__
 class Cont:
     """The rest of a plan body: a formula, then what follows it (None at the end).
 
@@ -58,7 +61,7 @@ class Cont:
     @staticmethod
     def of(formulas: tuple[Any, ...], rest: Cont | None = None) -> Cont | None:
         c = rest
-        for f in reversed(formulas):
+        for f in formulas[::-1]:  # not reversed(): a mypyc crash on tuple[Any, ...]
             c = Cont(f, c)
         return c
 
@@ -92,6 +95,7 @@ class Cont:
         return f"Cont({list(self)!r})"
 
 
+@mypyc_attr(serializable=True)  # compiled: pickle makes it without calling __init__
 class IM:
     """An intended means: ``plan`` adopted for the event ``trigger``, at ``body`` (the formulas
     still to run; None when done) under ``subst``.
@@ -153,6 +157,7 @@ def _same_plan(a: CompiledPlan, b: CompiledPlan) -> bool:
     return a is b or (a.index == b.index and a.source == b.source and a.plan == b.plan)
 
 
+@mypyc_attr(serializable=True)  # compiled: pickle makes it without calling __init__
 class Frames:
     """A persistent stack of intended means: ``im`` on top of ``below`` (None at the bottom).
 
@@ -224,6 +229,7 @@ class Frames:
         return value
 
 
+@mypyc_attr(serializable=True)  # compiled: pickle makes it without calling __init__
 class Intention:
     """A stack of intended means (``ims[-1]`` on top), with a small identifying number.
 
@@ -307,6 +313,7 @@ class Intention:
         return f"Intention({self.iid}, {list(self.ims)!r})"
 
 
+@mypyc_attr(serializable=True)  # compiled: pickle makes it without calling __init__
 class Event:
     """A triggering event and the intention waiting on it (None for an external event)."""
 
@@ -335,6 +342,7 @@ class Event:
         return f"Event({print_trigger(self.trigger)}{where})"
 
 
+@mypyc_attr(serializable=True)  # compiled: pickle makes it without calling __init__
 class PendingAction:
     """An action sent to the environment; ``intention`` waits for its feedback."""
 
@@ -355,6 +363,7 @@ class PendingAction:
         return hash(self._key())
 
 
+@mypyc_attr(serializable=True)  # compiled: pickle makes it without calling __init__
 class Waiting:
     """An intention set aside: ``reason`` is ``wait`` (until the clock reaches ``until``),
     ``answer`` (to the question ``key``), ``suspended`` (until ``.resume``)."""
@@ -377,6 +386,7 @@ class Waiting:
         return hash(self._key())
 
 
+@mypyc_attr(serializable=True)  # compiled: pickle makes it without calling __init__
 class Message:
     """A message between agents: ``ilf`` is the performative (tell, achieve, askOne...)."""
 
@@ -411,6 +421,7 @@ class Message:
         return f"Message({self.sender} -> {self.receiver}: {self.ilf} {format_term(self.content)})"
 
 
+@mypyc_attr(serializable=True)  # compiled: pickle makes it without calling __init__
 class AgentState:
     """One agent's complete state at the start of a reasoning cycle.
 

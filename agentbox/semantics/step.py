@@ -9,7 +9,9 @@ selection offers several choices the step is cloned, so every successor has its 
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, ClassVar
+
+from mypy_extensions import mypyc_attr
 
 from agentbox.lang.ast import Struct, Trigger
 from agentbox.semantics.beliefs import BeliefBase
@@ -25,6 +27,7 @@ if TYPE_CHECKING:
 __all__ = ["RULE_NAMES", "Failure", "Option", "Step", "Transition", "rule_names"]
 
 
+@mypyc_attr(serializable=True)  # compiled: pickle makes it without calling __init__
 class Option:
     """An applicable plan with the substitution that makes its trigger and context hold."""
 
@@ -82,6 +85,7 @@ def rule_names(fired: int) -> tuple[str, ...]:
     return tuple(name for i, name in enumerate(RULE_NAMES) if fired >> i & 1)
 
 
+@mypyc_attr(serializable=True)  # compiled: pickle makes it without calling __init__
 class Failure:
     """A failure the cycle handled: Jason's error atom, its message and where it happened;
     ``dropped`` when no ``-!g`` plan could handle it and the intention was dropped.
@@ -113,6 +117,7 @@ class Failure:
         return f"Failure({self.kind}{where}: {self.message})"
 
 
+@mypyc_attr(serializable=True)  # compiled: pickle makes it without calling __init__
 class Transition:
     """What one reasoning cycle did, for the runner, the traces and the property atoms."""
 
@@ -175,7 +180,7 @@ class Transition:
 class Step:
     """A reasoning cycle in progress: the state's fields (changed in place) and the record."""
 
-    __slots__ = (
+    __slots__: ClassVar[tuple[str, ...]] = (
         "actions",
         "added",
         "beliefs",

@@ -133,3 +133,15 @@ def test_an_intention_waiting_for_a_condition_is_tested_each_cycle() -> None:
     result = Runner([agent], None, RunOptions(), out, io.StringIO()).run()
     assert result.reason == "idle"
     assert out.getvalue() == "[c] b1\n[c] woke\n"
+
+
+def test_the_500_agent_ring_benchmark_prints_what_it_printed_before() -> None:
+    """benchmarks/jason_style/ring.mas2j (issue 13): the same output, rounds and cycles as
+    when every agent ran every round (a cycle for the 50,000 passes and a few per node)."""
+    ring = Path(__file__).resolve().parents[2] / "benchmarks" / "jason_style" / "ring.mas2j"
+    project = load_project([str(ring)])
+    out = io.StringIO()
+    result = Runner(project.agents, project.env, RunOptions(), out, io.StringIO()).run()
+    assert out.getvalue() == "[node1] token passed 50000 times\n"
+    assert (result.reason, result.rounds) == ("stopMAS", 105)
+    assert sum(a.cycles for a in project.agents) == 51003

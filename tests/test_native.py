@@ -1,0 +1,75 @@
+"""The compiled modules (agentbox/native.py): used when built and fresh, passed over otherwise."""
+
+from __future__ import annotations
+
+import importlib.machinery
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from agentbox import native
+
+PROBE = (
+    "import agentbox.native as n, importlib\n"
+    "for m in n.MODULES: importlib.import_module(m)\n"
+    "print(len(n.compiled()))\n"
+)
+
+
+def loaded(env: dict[str, str]) -> tuple[int, str]:
+    """How many of the modules a fresh process loads compiled, and what it wrote on stderr."""
+    out = subprocess.run(
+        [sys.executable, "-c", PROBE],
+        capture_output=True,
+        text=True,
+        env={**os.environ, **env},
+        check=True,
+    )
+    return int(out.stdout), out.stderr
+
+
+def built() -> bool:
+    return all(native.extension(m) is not None for m in native.MODULES) and not native.stale()
+
+
+@pytest.mark.skipif(not built(), reason="the modules are not compiled here (make native)")
+def test_built_and_fresh_extensions_are_what_a_process_runs() -> None:
+    assert loaded({}) == (len(native.MODULES), "")
+
+
+def test_pure_python_is_asked_for_and_every_module_comes_from_its_source() -> None:
+    assert loaded({"AGENTBOX_PURE_PYTHON": "1"}) == (0, "")
+
+
+def test_an_extension_older_than_its_source_is_stale(tmp_path: Path) -> None:
+    module = native.MODULES[1]
+    py = native.source(module, tmp_path)
+    py.parent.mkdir(parents=True)
+    py.write_text("")
+    so = py.with_suffix(importlib.machinery.EXTENSION_SUFFIXES[0])
+    so.write_bytes(b"")
+    os.utime(py, (1_000, 2_000))
+    os.utime(so, (1_000, 3_000))
+    assert native.extension(module, tmp_path) == so
+    assert native.stale(tmp_path) == []
+    os.utime(py, (1_000, 4_000))  # the source edited after the build
+    assert native.stale(tmp_path) == [module]
+
+
+def test_a_stale_extension_sends_every_module_to_its_source(
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    monkeypatch.delenv("AGENTBOX_PURE_PYTHON", raising=False)
+    monkeypatch.setattr(native, "stale", lambda: ["agentbox.semantics.rules"])
+    monkeypatch.setattr(sys, "meta_path", list(sys.meta_path))
+    native.guard()
+    finder = sys.meta_path[0]
+    spec = finder.find_spec("agentbox.semantics.cycle", None)
+    assert spec is not None and spec.origin == str(native.source("agentbox.semantics.cycle"))
+    assert finder.find_spec("agentbox.semantics.terms", None) is None  # not one of them
+    err = capsys.readouterr().err
+    assert "compiled agentbox.semantics.rules is older than its source" in err
+    assert "make native" in err
