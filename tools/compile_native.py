@@ -67,6 +67,10 @@ def build() -> int:
     dist.script_args = ["--quiet", "build_ext", "--inplace"]
     dist.parse_command_line()
     dist.run_commands()
+    for m in MODULES:  # a module's small shim may be copied with the date of an older build
+        so = extension(m)
+        if so is not None:
+            os.utime(so)
     return len(paths)
 
 
