@@ -17,7 +17,9 @@ Each is run ``--runs`` times (default 3) with ``agentbox run --stats`` in a subp
 are the medians of the wall and CPU seconds (the child's user + system time), the reasoning
 cycles (from ``--stats``) and cycles per CPU second, and the time Jason 3.3 took in the same
 setting (issue 13: medians of paired runs on a quiet 2-core machine, JVM start-up included)
-with the ratios (wall/J and cpu/J: below 1, agentbox is faster). Each program prints one final
+with the ratios (wall/J and cpu/J: below 1, agentbox is faster). ``best`` is the fastest run's
+wall time: on a shared machine the slower runs measure the neighbours, and Jason's figures are
+from a quiet one. Each program prints one final
 line; a different one is reported as WRONG (nothing else is asserted, and a failing program
 does not stop the others).
 
@@ -130,24 +132,28 @@ def main() -> None:
     )
     print(
         f"{'program':<9} {'wall s':>8} {'cpu s':>8} {'cycles':>9} {'rounds':>8} "
-        f"{'cycles/s':>10} {'Jason s':>8} {'wall/J':>7} {'cpu/J':>6}  check"
+        f"{'cycles/s':>10} {'best s':>7} {'Jason s':>8} {'wall/J':>7} {'cpu/J':>6} {'best/J':>7}"
+        "  check"
     )
     for p in chosen:
         runs = [run_once(p, env) for _ in range(args.runs)]
         wall = statistics.median(r.wall for r in runs)
         cpu = statistics.median(r.cpu for r in runs)
+        best = min(r.wall for r in runs)
         cycles = runs[-1].cycles
         rounds = runs[-1].rounds
         rate = f"{cycles / cpu:,.0f}" if cycles and cpu > 0 else "-"
         problems = [r.problem for r in runs if r.problem]
         check = "ok" if not problems else f"WRONG: {problems[0]}"
         if p.jason is None:
-            jason = f"{'-':>8} {'-':>7} {'-':>6}"
+            jason = f"{'-':>8} {'-':>7} {'-':>6} {'-':>7}"
         else:
-            jason = f"{p.jason:8.2f} {wall / p.jason:7.2f} {cpu / p.jason:6.2f}"
+            jason = (
+                f"{p.jason:8.2f} {wall / p.jason:7.2f} {cpu / p.jason:6.2f} {best / p.jason:7.2f}"
+            )
         print(
             f"{p.name:<9} {wall:8.2f} {cpu:8.2f} {cycles if cycles is not None else '-':>9} "
-            f"{rounds if rounds is not None else '-':>8} {rate:>10} {jason}  {check}",
+            f"{rounds if rounds is not None else '-':>8} {rate:>10} {best:7.2f} {jason}  {check}",
             flush=True,
         )
 
