@@ -20,11 +20,22 @@ from importlib.machinery import ModuleSpec
 from pathlib import Path
 from types import ModuleType
 
-__all__ = ["MODULES", "ROOT", "compiled", "extension", "source", "stale", "use_sources"]
+__all__ = [
+    "MODULES",
+    "ROOT",
+    "compiled",
+    "extension",
+    "let_signals_in",
+    "source",
+    "stale",
+    "use_sources",
+]
 
 ROOT = Path(__file__).resolve().parent.parent
 
-# the hot path of a reasoning cycle (issue 13)
+# the hot path of a reasoning cycle (issue 13). Not the persistent maps, the belief base, the
+# selections or perception: compiled, a cycle on a 60x60 grid runs seconds of compiled code
+# without a pause for a signal (a time limit's timer); the logic engine pauses (let_signals_in)
 MODULES = (
     "agentbox.lang.ast",
     "agentbox.semantics.rules",
@@ -36,6 +47,8 @@ MODULES = (
     "agentbox.semantics.program",
     "agentbox.runtime.runner",
     "agentbox.runtime.agent",
+    "agentbox.semantics.terms",
+    "agentbox.semantics.logic",
 )
 
 # the library that holds the compiled code of all of them (mypyc's group, named at the build)
@@ -90,6 +103,11 @@ def use_sources() -> None:
     """Import :data:`MODULES` from their source from now on (before any of them is loaded)."""
     if not any(isinstance(f, _Sources) for f in sys.meta_path):
         sys.meta_path.insert(0, _Sources())
+
+
+def let_signals_in() -> None:
+    """Nothing, run as Python: calling it lets pending signal handlers run (a time limit's
+    timer, Ctrl-C), which compiled code never does by itself in a long loop."""
 
 
 def guard() -> None:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import importlib.machinery
 import os
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -11,6 +12,9 @@ from pathlib import Path
 import pytest
 
 from agentbox import native
+from agentbox.lang.parser import parse_program, parse_term
+from agentbox.semantics.loader import load_agent
+from agentbox.semantics.logic import Query, solve_first
 
 PROBE = (
     "import agentbox.native as n, importlib\n"
@@ -25,7 +29,7 @@ def loaded(env: dict[str, str]) -> tuple[int, str]:
         [sys.executable, "-c", PROBE],
         capture_output=True,
         text=True,
-        env={**os.environ, **env},
+        env={**{k: v for k, v in os.environ.items() if k != "AGENTBOX_PURE_PYTHON"}, **env},
         check=True,
     )
     return int(out.stdout), out.stderr
@@ -69,7 +73,31 @@ def test_a_stale_extension_sends_every_module_to_its_source(
     finder = sys.meta_path[0]
     spec = finder.find_spec("agentbox.semantics.cycle", None)
     assert spec is not None and spec.origin == str(native.source("agentbox.semantics.cycle"))
-    assert finder.find_spec("agentbox.semantics.terms", None) is None  # not one of them
+    assert finder.find_spec("agentbox.semantics.kernel", None) is None  # not one of them
     err = capsys.readouterr().err
     assert "compiled agentbox.semantics.rules is older than its source" in err
     assert "make native" in err
+
+
+class _Alarm(Exception):
+    """Raised by the test's timer inside the proof."""
+
+
+def _ring(signum: int, frame: object) -> None:
+    raise _Alarm
+
+
+@pytest.mark.skipif(not hasattr(signal, "setitimer"), reason="no interval timer here")
+def test_a_long_proof_lets_a_signal_in() -> None:
+    """Compiled, the logic engine's loop would run to its depth limit before a signal handler
+    (a time limit's timer, Ctrl-C) could run; it pauses for them every few thousand steps."""
+    state = load_agent(parse_program("p(X) :- p(X).\n", "runaway.asl"), "ag", max_depth=10**8)
+    q = Query.of(state.beliefs, state.config)
+    previous = signal.signal(signal.SIGALRM, _ring)
+    signal.setitimer(signal.ITIMER_REAL, 0.05)
+    try:
+        with pytest.raises(_Alarm):  # not RecursionLimit, 100 million calls later
+            solve_first(parse_term("p(1)"), {}, q)
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)

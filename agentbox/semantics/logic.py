@@ -45,6 +45,7 @@ from agentbox.lang.ast import (
 from agentbox.lang.order import order_key, sorted_annots
 from agentbox.lang.printer import format_term
 from agentbox.lang.tails import split_tail
+from agentbox.native import let_signals_in
 from agentbox.semantics.calls import query_call
 from agentbox.semantics.errors import ReasoningError, RecursionLimit
 from agentbox.semantics.registry import EAGER_ANSWERS, takes_unground
@@ -585,11 +586,19 @@ def _choose(
     return None
 
 
+# every so many proof steps, pending signals are let in (compiled, the loop would not)
+_SIGNALS_EVERY = (1 << 12) - 1
+
+
 def _run(state: State, q: Query) -> Iterator[Subst]:
     """Every answer from ``state``, by proving its goals left to right and backtracking."""
     goals, s, depth = state
     cps: list[Any] = []
+    steps = 0
     while True:
+        steps += 1
+        if not steps & _SIGNALS_EVERY:
+            let_signals_in()
         if goals is None:
             yield s
             ok = False
