@@ -71,13 +71,16 @@ def extension(module: str, root: Path = ROOT) -> Path | None:
 
 
 def stale(root: Path = ROOT) -> list[str]:
-    """The modules whose extension is older than their source (none when nothing is built)."""
-    out = []
-    for m in MODULES:
-        so = extension(m, root)
-        if so is not None and so.stat().st_mtime < source(m, root).stat().st_mtime:
-            out.append(m)
-    return out
+    """The modules whose extension is older than their source, or missing while others are
+    built (a partial build); none when nothing is built."""
+    built = {m: extension(m, root) for m in MODULES}
+    if not any(built.values()):
+        return []
+    return [
+        m
+        for m, so in built.items()
+        if so is None or so.stat().st_mtime < source(m, root).stat().st_mtime
+    ]
 
 
 def compiled() -> list[str]:
@@ -119,6 +122,7 @@ def guard() -> None:
     if old:
         use_sources()
         sys.stderr.write(
-            f"agentbox: the compiled {old[0]} is older than its source; running the pure-Python"
+            f"agentbox: the compiled {old[0]} is missing or older than its source; running the"
+            " pure-Python"
             " modules (slower) until `make native` rebuilds them\n"
         )

@@ -52,7 +52,7 @@ def hash_seed() -> str | None:
 
 
 class _Walk(pickle.Pickler):
-    """Numbers every object of the initial states in pickling order (functions not entered)."""
+    """Numbers every object of the initial states in pickling order (callables not entered)."""
 
     def __init__(self, table: dict[int, int], keep: list[Any]) -> None:
         super().__init__(io.BytesIO(), protocol=pickle.HIGHEST_PROTOCOL)

@@ -48,19 +48,24 @@ def test_pure_python_is_asked_for_and_every_module_comes_from_its_source() -> No
     assert loaded({"AGENTBOX_PURE_PYTHON": "1"}) == (0, "")
 
 
-def test_an_extension_older_than_its_source_is_stale(tmp_path: Path) -> None:
-    module = native.MODULES[1]
-    py = native.source(module, tmp_path)
-    py.parent.mkdir(parents=True)
-    py.write_text("")
-    so = py.with_suffix(importlib.machinery.EXTENSION_SUFFIXES[0])
-    so.write_bytes(b"")
-    os.utime(py, (1_000, 2_000))
-    os.utime(so, (1_000, 3_000))
-    assert native.extension(module, tmp_path) == so
+def test_an_extension_older_than_its_source_or_missing_is_stale(tmp_path: Path) -> None:
+    suffix = importlib.machinery.EXTENSION_SUFFIXES[0]
+    assert native.stale(tmp_path) == []  # nothing built: the sources, and nothing to say
+    for m in native.MODULES:
+        py = native.source(m, tmp_path)
+        py.parent.mkdir(parents=True, exist_ok=True)
+        py.write_text("")
+        os.utime(py, (1_000, 2_000))
+        so = py.with_suffix(suffix)
+        so.write_bytes(b"")
+        os.utime(so, (1_000, 3_000))
+    edited, deleted = native.MODULES[1], native.MODULES[2]
+    assert native.extension(edited, tmp_path) == native.source(edited, tmp_path).with_suffix(suffix)
     assert native.stale(tmp_path) == []
-    os.utime(py, (1_000, 4_000))  # the source edited after the build
-    assert native.stale(tmp_path) == [module]
+    os.utime(native.source(edited, tmp_path), (1_000, 4_000))  # edited after the build
+    assert native.stale(tmp_path) == [edited]
+    native.source(deleted, tmp_path).with_suffix(suffix).unlink()  # a partial build
+    assert native.stale(tmp_path) == [edited, deleted]
 
 
 def test_a_stale_extension_sends_every_module_to_its_source(
@@ -75,7 +80,7 @@ def test_a_stale_extension_sends_every_module_to_its_source(
     assert spec is not None and spec.origin == str(native.source("agentbox.semantics.cycle"))
     assert finder.find_spec("agentbox.semantics.kernel", None) is None  # not one of them
     err = capsys.readouterr().err
-    assert "compiled agentbox.semantics.rules is older than its source" in err
+    assert "compiled agentbox.semantics.rules is missing or older than its source" in err
     assert "make native" in err
 
 
