@@ -12,7 +12,6 @@ an older setuptools rejects); mypy's own configuration, [tool.mypy], is read as 
 
 from __future__ import annotations
 
-import importlib.machinery
 import os
 import shutil
 import sys
@@ -23,20 +22,14 @@ from agentbox.native import GROUP, MODULES, ROOT, extension, source, stale
 
 
 def clean() -> int:
-    """Remove every built extension and the group's library."""
+    """Remove every built extension and the group's library (named like a module beside them)."""
     removed = 0
-    for m in MODULES:
+    for m in (*MODULES, GROUP + "__mypyc"):
         so = extension(m)
         while so is not None:
             so.unlink()
             removed += 1
             so = extension(m)
-    group = source(GROUP + "__mypyc").with_suffix("")
-    for suffix in importlib.machinery.EXTENSION_SUFFIXES:
-        lib = group.with_name(group.name + suffix)
-        if lib.exists():
-            lib.unlink()
-            removed += 1
     return removed
 
 
